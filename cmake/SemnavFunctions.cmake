@@ -8,6 +8,8 @@ endfunction()
 if(SEMNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Tests on whole real logs may shorten their workload under the sanitizers (10-20x slower).
+  add_compile_definitions(SEMNAV_SANITIZED=1)
 endif()
 
 # One executable and one CTest entry per foo_test.cc (Cartographer's google_test() habit).
