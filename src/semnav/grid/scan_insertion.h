@@ -1,0 +1,42 @@
+#pragma once
+
+// Ray casting of a laser scan into an occupancy grid (seed 000 eq. 5): beam i of a scan taken at
+// T_map_laser = (x_t, y_t, theta_t) ends at
+//   [x, y] = [x_t, y_t] + z_i [cos(theta_t + eps_i), sin(theta_t + eps_i)],
+// every cell the beam crosses gets a miss update, the cell it ends in a hit update. Each cell is
+// updated at most once per scan (so at most once per beam), and hits win over misses within a scan
+// (Cartographer's rule), which keeps thin walls seen at grazing angles. Readings with no return (>= range_max) clear free space up to a limit
+// and never mark; invalid readings (NaN, below range_min) are skipped.
+
+#include <Eigen/Core>
+#include <functional>
+
+#include "semnav/core/pose2.h"
+#include "semnav/grid/occupancy_grid.h"
+#include "semnav/messages/laser_scan.h"
+
+namespace semnav::grid {
+
+struct ScanInsertionOptions {
+  // No-return readings clear free space along the beam up to this distance (m); 0 disables.
+  double no_return_clear_distance = 5.0;
+  // Hits farther than this are treated as no-return (long readings are noisy and smear walls).
+  double max_hit_range = 40.0;
+};
+
+struct ScanInsertionStats {
+  int hits = 0;           // beams that marked an occupied cell
+  int cleared = 0;        // no-return beams that only cleared space
+  int skipped = 0;        // invalid readings
+};
+
+ScanInsertionStats InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
+                              const ScanInsertionOptions& options, OccupancyGrid* grid);
+
+// Visits, in order, every cell the segment from `start` to `end` passes through (Amanatides & Woo's
+// exact traversal), excluding the cell that contains `end`. Coordinates are in the grid's world
+// frame; cells may lie outside the grid's current bounds.
+void TraverseRay(const Eigen::Vector2d& start, const Eigen::Vector2d& end, const Eigen::Vector2d& origin,
+                 double resolution, const std::function<void(const CellIndex&)>& visit);
+
+}  // namespace semnav::grid
