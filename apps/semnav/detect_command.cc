@@ -1,0 +1,127 @@
+// `semnav detect --model CARD INPUT [--out annotated.png|DIR] [--json FILE]`: runs a detector on an
+// image, a folder of images or a TUM RGB-D folder; draws labelled boxes, writes JSON, and ends with
+// a one-line latency / FPS summary.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "command.h"
+#include "semnav/core/atomic_file.h"
+#include "semnav/perception/detection_io.h"
+#include "semnav/perception/detector.h"
+#include "semnav/perception/image_inputs.h"
+#include "semnav/perception/latency.h"
+
+namespace semnav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace semnav::perception;
+
+struct DetectArgs {
+  std::string model;
+  std::string input;
+  std::string out;
+  std::string json;
+  int threads = 0;
+  double score_threshold = NAN;
+  double nms_threshold = NAN;
+  std::vector<std::string> classes;
+};
+
+template <typename T>
+T OrThrow(Result<T> r) {
+  if (!r.ok()) throw SemnavError(r.error());
+  return std::move(r).value();
+}
+
+void OrThrow(const Status& s) { s.ThrowIfError(); }
+
+DetectorOptions MakeOptions(int threads, double score, double nms, const std::vector<std::string>& classes) {
+  DetectorOptions o;
+  o.num_threads = threads;
+  if (!std::isnan(score)) o.score_threshold = static_cast<float>(score);
+  if (!std::isnan(nms)) o.nms_threshold = static_cast<float>(nms);
+  o.allowed_classes = classes;
+  return o;
+}
+
+struct Annotated {
+  fs::path path;
+  std::vector<uchar> bytes;
+};
+
+int RunDetect(const DetectArgs& args) {
+  auto detector = OrThrow(LoadDetector(args.model, MakeOptions(args.threads, args.score_threshold,
+                                                                args.nms_threshold, args.classes)));
+  const auto inputs = OrThrow(ListImageInputs(args.input));
+  const bool out_is_file = !args.out.empty() && inputs.size() == 1 && IsImageFile(args.out) && !fs::is_directory(args.out);
+  nlohmann::ordered_json json = nlohmann::ordered_json::array();
+  std::vector<Annotated> annotated;  // written only when every frame succeeded
+  LatencySummary summary;
+  size_t total_detections = 0;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const ImageInput& input = inputs[i];
+    const cv::Mat image = cv::imread(input.path.string(), cv::IMREAD_COLOR);
+    if (image.empty()) {
+      throw SemnavError(MakeError(ErrorCode::kParseError, "cannot read image (missing, corrupt or not an image)")
+                            .WithFile(input.path.string()));
+    }
+    msg::Image message;
+    message.encoding = "bgr8";
+    message.data = image;
+    if (input.stamp) message.header.stamp = *input.stamp;
+    const DetectionFrame frame = OrThrow(detector->Detect(message));
+    summary.Add(frame.timing);
+    total_detections += frame.detections.size();
+    json.push_back(DetectionFrameToJson(input.path.string(), frame));
+    if (inputs.size() == 1) {
+      for (const auto& d : frame.detections) {
+        fmt::print("{} {:.2f} [{:.0f}, {:.0f}, {:.0f}, {:.0f}]\n", d.class_name, d.score, d.bbox.min_x(),
+                   d.bbox.min_y(), d.bbox.size_x, d.bbox.size_y);
+      }
+    }
+    if (!args.out.empty()) {
+      cv::Mat canvas = image.clone();
+      DrawDetections(canvas, frame.detections);
+      Annotated a;
+      a.path = out_is_file ? fs::path(args.out) : fs::path(args.out) / (input.path.stem().string() + ".png");
+      if (!cv::imencode(a.path.extension().string(), canvas, a.bytes)) {
+        throw SemnavError(MakeError(ErrorCode::kInvalidArgument, "cannot encode an image of this type")
+                              .WithFile(a.path.string()));
+      }
+      annotated.push_back(std::move(a));
+    }
+    if (inputs.size() > 1 && ((i + 1) % 25 == 0 || i + 1 == inputs.size())) {
+      fmt::print(stderr, "[detect] {}/{} images\n", i + 1, inputs.size());
+    }
+  }
+  for (const Annotated& a : annotated) {
+    OrThrow(WriteFileAtomically(a.path, std::string_view(reinterpret_cast<const char*>(a.bytes.data()), a.bytes.size())));
+  }
+  if (!args.json.empty()) {
+    OrThrow(WriteFileAtomically(args.json, (inputs.size() == 1 ? json[0] : json).dump(1) + "\n"));
+  }
+  fmt::print("semnav detect: {}: {} detection(s); {}\n", detector->card().name, total_detections, summary.OneLine());
+  return kExitOk;
+}
+
+SEMNAV_COMMAND(CommandSpec{
+    "detect", "Detect objects in an image, a folder of images or a TUM RGB-D folder",
+    [](CLI::App& app) -> std::function<int()> {
+      auto args = std::make_shared<DetectArgs>();
+      app.add_option("--model", args->model, "Model card (models/*.yaml)")->required();
+      app.add_option("input", args->input, "An image, a folder of images, or a TUM RGB-D folder (rgb.txt)")->required();
+      app.add_option("--out", args->out, "Annotated image (one input) or folder for <name>.png files");
+      app.add_option("--json", args->json, "Write detections and per-stage timing as JSON");
+      app.add_option("--threads", args->threads, "OpenCV threads (0 = OpenCV's default)")->check(CLI::NonNegativeNumber);
+      app.add_option("--score-threshold", args->score_threshold, "Override the card's score threshold");
+      app.add_option("--nms-threshold", args->nms_threshold, "Override the card's NMS IoU threshold");
+      app.add_option("--classes", args->classes, "Keep only these classes (comma separated COCO names)")->delimiter(',');
+      return [args] { return RunDetect(*args); };
+    }});
+
+}  // namespace
+}  // namespace semnav::cli
