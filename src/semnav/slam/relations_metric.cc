@@ -1,0 +1,122 @@
+#include "semnav/slam/relations_metric.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "semnav/core/atomic_file.h"
+
+namespace semnav::slam {
+namespace {
+
+// Poses sorted by time for nearest-time lookup (the Intel log's timestamps are not monotonic in file
+// order, so the input order cannot be used). Stable: among equal times the first in file order wins.
+class TimeIndex {
+ public:
+  explicit TimeIndex(const std::vector<TimedPose>& poses) : poses_(poses) {
+    std::stable_sort(poses_.begin(), poses_.end(), [](const TimedPose& a, const TimedPose& b) { return a.t < b.t; });
+  }
+  bool empty() const { return poses_.empty(); }
+  const TimedPose& Nearest(double t) const {
+    auto it = std::lower_bound(poses_.begin(), poses_.end(), t, [](const TimedPose& p, double v) { return p.t < v; });
+    if (it == poses_.end()) return poses_.back();
+    if (it == poses_.begin()) return *it;
+    const auto before = std::prev(it);
+    return (t - before->t) <= (it->t - t) ? *before : *it;
+  }
+
+ private:
+  std::vector<TimedPose> poses_;
+};
+
+MeanStd Stats(const std::vector<double>& values) {
+  MeanStd s;
+  if (values.empty()) return s;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  double var = 0.0;
+  for (double v : values) var += (v - s.mean) * (v - s.mean);
+  s.stddev = std::sqrt(var / static_cast<double>(values.size()));
+  return s;
+}
+
+}  // namespace
+
+Result<std::vector<Relation>> ReadRelations(const std::filesystem::path& path) {
+  auto content = ReadFile(path);
+  if (!content.ok()) return content.error();
+  std::istringstream in(*content);
+  std::string line;
+  std::vector<Relation> relations;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream fields(line);
+    double v[8];
+    for (double& x : v) {
+      if (!(fields >> x) || !std::isfinite(x)) {
+        return MakeError(ErrorCode::kParseError, "expected 8 numbers: t1 t2 dx dy dz droll dpitch dyaw")
+            .WithFile(path.string())
+            .WithLine(line_number);
+      }
+    }
+    relations.push_back({v[0], v[1], Pose2(v[2], v[3], v[7])});
+  }
+  if (relations.empty()) {
+    return MakeError(ErrorCode::kParseError, "no relations in the file").WithFile(path.string());
+  }
+  return relations;
+}
+
+Result<RelationsReport> EvaluateRelations(const std::vector<TimedPose>& trajectory,
+                                          const std::vector<Relation>& relations,
+                                          const std::vector<TimedPose>& odometry,
+                                          const RelationsMetricOptions& options) {
+  if (trajectory.empty()) return MakeError(ErrorCode::kInvalidArgument, "the trajectory has no poses");
+  const TimeIndex slam(trajectory);
+  const TimeIndex odom(odometry);
+  RelationsReport report;
+  const auto lookup = [&](double t) -> Result<Pose2> {
+    const TimedPose& nearest = slam.Nearest(t);
+    if (std::abs(nearest.t - t) <= options.match_tolerance) return nearest.pose;
+    if (odom.empty()) {
+      return MakeError(ErrorCode::kNotFound,
+                       fmt::format("no trajectory pose within {} s of relation time {:.6f} and no odometry to "
+                                   "bridge the gap (give the log)",
+                                   options.match_tolerance, t));
+    }
+    ++report.ends_bridged;
+    const Pose2 odom_at_slam = odom.Nearest(nearest.t).pose;
+    const Pose2 odom_at_t = odom.Nearest(t).pose;
+    return nearest.pose * odom_at_slam.between(odom_at_t);
+  };
+  std::vector<double> et, et2, er, er2;
+  for (const Relation& r : relations) {
+    auto p1 = lookup(r.t1);
+    if (!p1.ok()) return p1.error();
+    auto p2 = lookup(r.t2);
+    if (!p2.ok()) return p2.error();
+    const Pose2 d = p1->between(*p2);
+    const double e_t = std::hypot(d.x() - r.delta.x(), d.y() - r.delta.y());
+    const double e_r = RadToDeg(std::abs(WrapAngle(d.theta() - r.delta.theta())));
+    et.push_back(e_t);
+    et2.push_back(e_t * e_t);
+    er.push_back(e_r);
+    er2.push_back(e_r * e_r);
+    report.max_translation = std::max(report.max_translation, e_t);
+  }
+  report.relations = static_cast<int>(relations.size());
+  report.translation = Stats(et);
+  report.translation_squared = Stats(et2);
+  report.rotation = Stats(er);
+  report.rotation_squared = Stats(er2);
+  return report;
+}
+
+}  // namespace semnav::slam

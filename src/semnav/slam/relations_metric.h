@@ -1,0 +1,59 @@
+#pragma once
+
+// The relations metric of Kümmerle et al., "On measuring the accuracy of SLAM algorithms" (Autonomous
+// Robots 27(4), 2009), as their metricEvaluator computes it: for each ground-truth relation
+// (t1, t2, d*) the estimated relation is d = P(t1)^-1 P(t2), e_t = ||d.xy - d*.xy||, e_r = |wrap(d.yaw -
+// d*.yaw)| (degrees); mean and standard deviation of e_t, e_t^2, e_r and e_r^2 over all relations.
+
+#include <filesystem>
+#include <vector>
+
+#include "semnav/core/error.h"
+#include "semnav/core/pose2.h"
+
+namespace semnav::slam {
+
+struct Relation {
+  double t1 = 0.0;  // FLASER ipc_timestamp of the reference scan, s
+  double t2 = 0.0;
+  Pose2 delta;      // true pose at t2 in the frame of the robot at t1
+};
+
+// Reads `t1 t2 dx dy dz droll dpitch dyaw` lines ('#' comments); errors name file and line.
+Result<std::vector<Relation>> ReadRelations(const std::filesystem::path& path);
+
+struct TimedPose {
+  double t = 0.0;  // s
+  Pose2 pose;
+};
+
+struct RelationsMetricOptions {
+  // A trajectory pose this close to a relation time is used as is (README's bridging rule).
+  double match_tolerance = 0.1;  // s
+};
+
+struct MeanStd {
+  double mean = 0.0;
+  double stddev = 0.0;
+};
+
+struct RelationsReport {
+  int relations = 0;
+  int ends_bridged = 0;          // relation ends carried from the nearest pose with raw odometry
+  MeanStd translation;           // m
+  MeanStd translation_squared;   // m^2
+  MeanStd rotation;              // deg
+  MeanStd rotation_squared;      // deg^2
+  double max_translation = 0.0;  // m
+};
+
+// Pose lookup (README): a trajectory pose within match_tolerance of the relation time is used;
+// otherwise the nearest trajectory pose (time ts) is carried to t by the raw-odometry increment
+// odom(ts)^-1 odom(t), both taken nearest in time from `odometry`. With `odometry` empty, ends that
+// need bridging are an error.
+Result<RelationsReport> EvaluateRelations(const std::vector<TimedPose>& trajectory,
+                                          const std::vector<Relation>& relations,
+                                          const std::vector<TimedPose>& odometry,
+                                          const RelationsMetricOptions& options = {});
+
+}  // namespace semnav::slam
