@@ -1,0 +1,79 @@
+#pragma once
+
+// Fusion backends turn per-frame world observations (projection/) into one object per real object.
+// Swappable by name (a small static registry; navigation2 does the same with pluginlib):
+//   "naive"  seed 002's spatial filter: a detection is plotted when it is more than 15 cm from every
+//            earlier plot (the paper's baseline, 54.5 % precision);
+//   "semnav" per-class hypotheses with covariance, gated Mahalanobis association with one global
+//            assignment per frame, existence from hits vs expected misses, merging, confirmation.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "semnav/core/error.h"
+#include "semnav/messages/image.h"
+#include "semnav/messages/occupancy_grid.h"
+#include "semnav/objects/mapped_object.h"
+#include "semnav/objects/visibility.h"
+#include "semnav/projection/observation.h"
+
+namespace semnav::objects {
+
+// Everything a backend gets about one camera frame.
+struct FusionFrame {
+  projection::CameraView view;
+  std::vector<projection::ObjectObservation> observations;
+  const msg::DepthImage* depth = nullptr;     // for occlusion tests; may be null
+  const msg::OccupancyGrid* grid = nullptr;   // for occlusion tests; may be null
+};
+
+struct NaiveFusionOptions {
+  double min_distance = 0.15;   // m, seed 002 section 3.3: "at least 15 cm away from any plotted"
+  bool same_class_only = false; // seed 002 compares with all previous plots, whatever their class
+  std::string Validate() const;
+};
+
+struct SemnavFusionOptions {
+  // Association (xy): squared Mahalanobis distance gate, chi-square 2 dof. 9.21 = 99 %.
+  double gate_chi2 = 9.21;
+  double max_association_distance = 1.0;  // m, a Euclidean backstop to the gate
+  // Process noise added to a hypothesis' covariance per update: observations of one object share
+  // pose and box biases, so a plain static Kalman filter would become over-confident.
+  double process_sigma = 0.03;  // m
+  // Existence, log-odds (0 = undecided): + per hit, - per expected-but-missed view.
+  double log_odds_hit = 0.85;
+  double log_odds_miss = -0.4;
+  double log_odds_max = 6.0;
+  int confirm_observations = 3;        // K: sightings before a hypothesis is confirmed
+  double remove_tentative_below = -0.3;  // unconfirmed hypotheses die here (missed twice after one hit)
+  double remove_confirmed_below = -2.0;  // confirmed ones need repeated misses
+  // Merging converged hypotheses of one class: squared Mahalanobis (P_a + P_b, xy) below this, or
+  // centres nearer than merge_distance.
+  double merge_chi2 = 5.99;
+  double merge_distance = 0.15;  // m
+  // Minimum planar sigma of a hypothesis (numerical floor).
+  double min_sigma = 0.01;  // m
+  VisibilityOptions visibility;
+  std::string Validate() const;
+};
+
+struct FusionOptions {
+  NaiveFusionOptions naive;
+  SemnavFusionOptions semnav;
+};
+
+class FusionBackend {
+ public:
+  virtual ~FusionBackend() = default;
+  virtual std::string name() const = 0;
+  virtual void AddFrame(const FusionFrame& frame) = 0;
+  // The map so far: what a bundle's objects.json holds. Ids are stable across calls.
+  virtual std::vector<MappedObject> Objects() const = 0;
+};
+
+std::vector<std::string> FusionBackendNames();
+// kInvalidArgument naming the backend when unknown or when its options are invalid.
+Result<std::unique_ptr<FusionBackend>> CreateFusionBackend(const std::string& name, const FusionOptions& options);
+
+}  // namespace semnav::objects

@@ -1,0 +1,60 @@
+#pragma once
+
+// Monocular floor ray casting (seed 002 section 2.3, eq. 1-6): the bottom-centre pixel of the box
+// (eq. 1-2: u = c_x, v = c_y + h / 2) is back-projected to a ray in the optical frame, rotated to the
+// map frame (eq. 3 and the map <- camera rotation; semnav's optical-frame T_world_camera does both in
+// one step), and intersected with the floor z = 0 (eq. 4-6: lambda = -z_c / r_z), valid only for
+// lambda > 0 and a ray not parallel to the floor. Seed 002's plotting rules (section 3.3) are options:
+// the bottom-centre pixel must lie in the bottom third of the image and at least 80 px from the left
+// and right edges.
+
+#include <optional>
+#include <string>
+
+#include "semnav/messages/image.h"
+#include "semnav/projection/observation.h"
+
+namespace semnav::projection {
+
+struct FloorRayOptions {
+  // Seed 002 plotting rule 1: v of the bottom-centre pixel >= (1 - bottom_fraction) * height.
+  // 1.0 disables the rule.
+  double bottom_fraction = 1.0 / 3.0;
+  // Seed 002 plotting rule 1: u at least this many pixels from the left and right edges; 0 disables.
+  double side_margin_px = 80.0;
+  // A ray whose map-frame z component (unit ray) is above -min_ray_down is (near) parallel to the
+  // floor, or points up: rejected (eq. 6 would divide by ~0).
+  double min_ray_down = 0.02;
+  double max_range = 12.0;  // m, horizontal distance camera -> floor point; farther -> rejected
+  // Noise model for the covariance, propagated through the ray-plane intersection by a numerical
+  // Jacobian: the bottom edge pixel jitters by pixel_sigma (vertically more, the box bottom is the
+  // least stable edge), and the camera height by height_sigma.
+  double pixel_sigma_u = 2.0;  // px
+  double pixel_sigma_v = 4.0;  // px
+  double height_sigma = 0.01;  // m
+  double model_sigma = 0.05;   // m, isotropic: the contact point is not the object's centre
+  double floor_z = 0.0;        // m, the floor plane in the map frame (seed 002: 0)
+
+  std::string Validate() const;
+};
+
+class FloorRayProjector {
+ public:
+  explicit FloorRayProjector(const FloorRayOptions& options);
+
+  // The floor point under the box's bottom-centre pixel, or nullopt (plotting rules, ray above the
+  // horizon, behind the camera, too far).
+  std::optional<ObjectObservation> Project(const msg::Detection2D& detection, const CameraView& view) const;
+
+  // Eq. 3-6 alone: the floor point of `pixel`, or nullopt when lambda <= 0 or the ray is near
+  // parallel to the floor.
+  std::optional<Eigen::Vector3d> IntersectFloor(const Eigen::Vector2d& pixel, const PinholeCamera& camera,
+                                                const Pose3& T_world_camera) const;
+  // Seed 002 plotting rule 1 for a bottom-centre pixel in an image of the given size.
+  bool PassesPlottingRules(const Eigen::Vector2d& pixel, int width, int height) const;
+
+ private:
+  FloorRayOptions options_;
+};
+
+}  // namespace semnav::projection

@@ -1,0 +1,200 @@
+// Projection against known answers: a synthetic detection with known depth and pose lands on the known
+// world point; the floor ray of a known pixel hits the hand-computed point; a rendered cube's box
+// cloud gives the cube's front face.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "semnav/core/frames.h"
+#include "semnav/projection/box_cloud.h"
+#include "semnav/projection/depth_lookup.h"
+#include "semnav/projection/floor_ray.h"
+
+namespace semnav::projection {
+namespace {
+
+PinholeCamera TestCamera() {
+  PinholeIntrinsics k;
+  k.width = 640;
+  k.height = 480;
+  k.fx = k.fy = 525.0;
+  k.cx = 319.5;
+  k.cy = 239.5;
+  return PinholeCamera::Create(k).value();
+}
+
+CameraView View(const Pose2& robot, const Pose3& mount) { return {TestCamera(), WorldFromRobot(robot), mount}; }
+
+msg::Detection2D Box(double cx, double cy, double w, double h, const std::string& name = "chair") {
+  msg::Detection2D d;
+  d.bbox = {cx, cy, w, h};
+  d.class_name = name;
+  d.class_id = 56;
+  d.score = 0.9;
+  return d;
+}
+
+// A depth image: `object_depth` inside the box's central half, `background` elsewhere in the box and
+// image, and a hole of 0 at the exact box centre (3 x 3) to make the robust lookup work for it.
+msg::DepthImage DepthWithObject(const msg::Detection2D& d, float object_depth, float background, bool hole) {
+  msg::DepthImage depth;
+  depth.depth_m = cv::Mat(480, 640, CV_32FC1, cv::Scalar(background));
+  const cv::Rect central(static_cast<int>(d.bbox.center_x - 0.3 * d.bbox.size_x),
+                         static_cast<int>(d.bbox.center_y - 0.3 * d.bbox.size_y),
+                         static_cast<int>(0.6 * d.bbox.size_x), static_cast<int>(0.6 * d.bbox.size_y));
+  depth.depth_m(central).setTo(object_depth);
+  if (hole) {
+    depth.depth_m(cv::Rect(static_cast<int>(d.bbox.center_x) - 1, static_cast<int>(d.bbox.center_y) - 1, 3, 3))
+        .setTo(0.0f);
+  }
+  return depth;
+}
+
+TEST(DepthLookup, KnownDepthAndPoseLandOnTheKnownWorldPoint) {
+  const CameraView view = View(Pose2(2.0, 1.0, 0.5), CameraMountFromTilt({0.1, 0.0, 0.5}, 0.2));
+  const Eigen::Vector3d target(4.0, 2.5, 0.4);
+  const Eigen::Vector3d p_camera = view.T_world_camera().inverse() * target;
+  const Eigen::Vector2d pixel = *view.camera.Project(p_camera);
+  const msg::Detection2D det = Box(pixel.x(), pixel.y(), 60, 80);
+  for (const auto method : {DepthLookupOptions::Method::kGaussian, DepthLookupOptions::Method::kRobustMedian}) {
+    DepthLookupOptions options;
+    options.method = method;
+    const DepthLookupProjector projector(options);
+    const auto observation =
+        projector.Project(det, DepthWithObject(det, static_cast<float>(p_camera.z()), 6.0f, false), view);
+    ASSERT_TRUE(observation.has_value());
+    EXPECT_LT((observation->position - target).norm(), 1e-6);
+    EXPECT_EQ(observation->class_name, "chair");
+    // The covariance is the world-frame rotation of a positive definite camera-frame one.
+    EXPECT_GT(observation->covariance.determinant(), 0.0);
+  }
+}
+
+TEST(DepthLookup, RobustMedianSurvivesAHoleAndRejectsBackground) {
+  const msg::Detection2D det = Box(320, 240, 100, 100);
+  // 9 hole pixels at the centre: the 7x7 Gaussian still finds depth (valid weight ~0.7).
+  msg::DepthImage depth = DepthWithObject(det, 2.0f, 5.0f, true);
+  DepthLookupOptions options;
+  const DepthLookupProjector robust(options);
+  EXPECT_NEAR(*robust.LookupDepth(det.bbox, depth.depth_m), 2.0, 1e-6);
+  // A larger hole defeats the Gaussian window but not the median of the central region.
+  depth.depth_m(cv::Rect(316, 236, 9, 9)).setTo(std::numeric_limits<float>::quiet_NaN());
+  options.method = DepthLookupOptions::Method::kGaussian;
+  EXPECT_FALSE(DepthLookupProjector(options).LookupDepth(det.bbox, depth.depth_m).has_value());
+  EXPECT_NEAR(*robust.LookupDepth(det.bbox, depth.depth_m), 2.0, 1e-6);
+  // Out of range everywhere: nothing.
+  depth.depth_m.setTo(20.0f);
+  EXPECT_FALSE(robust.LookupDepth(det.bbox, depth.depth_m).has_value());
+}
+
+TEST(DepthLookup, RobustMedianPrefersTheNearObjectOverAFartherMajority) {
+  // 40 % of the central region is the object at 1.5 m, 60 % a wall at 3 m: the nearest dominant mode
+  // (>= half the strongest) is the object.
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(3.0f));
+  depth(cv::Rect(0, 0, 640, 480)).colRange(275, 295).setTo(1.5f);  // 20 of the 50 central columns
+  const DepthLookupProjector robust{DepthLookupOptions{}};
+  EXPECT_NEAR(*robust.LookupDepth({285, 240, 100, 100}, depth), 1.5, 1e-6);
+}
+
+TEST(FloorRay, KnownPixelsHitTheHandComputedFloorPoints) {
+  // Camera 0.5 m above the floor, pitched 30 deg down, robot at (1, 2) facing +y.
+  const double tilt = 30.0 * M_PI / 180.0;
+  const CameraView view = View(Pose2(1.0, 2.0, M_PI / 2), CameraMountFromTilt({0.0, 0.0, 0.5}, tilt));
+  FloorRayOptions options;
+  options.bottom_fraction = 1.0;  // rules off: test eq. 1-6 alone
+  options.side_margin_px = 0.0;
+  const FloorRayProjector projector(options);
+  // The principal point looks along the optical axis: 0.5 / tan(30 deg) ahead.
+  const auto centre = projector.IntersectFloor({319.5, 239.5}, view.camera, view.T_world_camera());
+  ASSERT_TRUE(centre.has_value());
+  EXPECT_NEAR(centre->x(), 1.0, 1e-9);
+  EXPECT_NEAR(centre->y(), 2.0 + 0.5 / std::tan(tilt), 1e-9);
+  EXPECT_NEAR(centre->z(), 0.0, 1e-9);
+  // A box whose bottom-centre (eq. 1-2) is 10 deg further down: 0.5 / tan(40 deg).
+  const double v = 239.5 + 525.0 * std::tan(10.0 * M_PI / 180.0);
+  const auto lower = projector.Project(Box(319.5, v - 30.0, 40.0, 60.0), view);
+  ASSERT_TRUE(lower.has_value());
+  EXPECT_NEAR(lower->position.x(), 1.0, 1e-9);
+  EXPECT_NEAR(lower->position.y(), 2.0 + 0.5 / std::tan(40.0 * M_PI / 180.0), 1e-9);
+  // Farther points are less certain along the viewing direction (world y here).
+  EXPECT_GT(centre.has_value() ? projector.Project(Box(319.5, 219.5, 40, 40), view)->covariance(1, 1) : 0.0,
+            lower->covariance(1, 1));
+}
+
+TEST(FloorRay, RejectsRaysAboveTheHorizonAndAppliesThePlottingRules) {
+  const CameraView level = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.5}, 0.0));
+  const FloorRayProjector rules{FloorRayOptions{}};
+  // Level camera, pixel above the principal point: the ray goes up, lambda < 0.
+  EXPECT_FALSE(rules.IntersectFloor({320, 100}, level.camera, level.T_world_camera()).has_value());
+  // The principal row is parallel to the floor.
+  EXPECT_FALSE(rules.IntersectFloor({320, 239.5}, level.camera, level.T_world_camera()).has_value());
+  // Plotting rules: bottom third (v >= 320) and 80 px from the sides.
+  EXPECT_TRUE(rules.PassesPlottingRules({320, 400}, 640, 480));
+  EXPECT_FALSE(rules.PassesPlottingRules({320, 300}, 640, 480));
+  EXPECT_FALSE(rules.PassesPlottingRules({60, 400}, 640, 480));
+  EXPECT_FALSE(rules.PassesPlottingRules({600, 400}, 640, 480));
+  EXPECT_TRUE(rules.Project(Box(320, 380, 40, 40), level).has_value());
+  EXPECT_FALSE(rules.Project(Box(320, 250, 40, 40), level).has_value());  // bottom at v = 270 < 320
+}
+
+// Ray / axis-aligned box intersection (slab method): the entry distance or +inf.
+double HitBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b));
+  }
+  return t0 <= t1 ? t0 : std::numeric_limits<double>::infinity();
+}
+
+TEST(BoxCloud, RenderedCubeGivesItsFrontFaceAsAnOrientedBox) {
+  // Level camera at 0.2 m, a 0.4 m cube centred at (3, 0, 0.2), a wall at x = 5, the floor at z = 0.
+  const CameraView view = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.2}, 0.0));
+  const Pose3 T_world_camera = view.T_world_camera();
+  const Eigen::Vector3d lo(2.8, -0.2, 0.0), hi(3.2, 0.2, 0.4);
+  msg::DepthImage depth;
+  depth.depth_m = cv::Mat(480, 640, CV_32FC1);
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      const Eigen::Vector3d ray_camera = view.camera.BackProject({u, v}, 1.0);  // z = 1
+      const Eigen::Vector3d d = T_world_camera.rotation() * ray_camera;
+      const Eigen::Vector3d o = T_world_camera.translation();
+      double t = HitBox(o, d, lo, hi);
+      t = std::min(t, (5.0 - o.x()) / d.x());
+      if (d.z() < 0.0) t = std::min(t, -o.z() / d.z());
+      depth.depth_m.at<float>(v, u) = static_cast<float>(t);  // depth = t because ray_camera.z = 1
+    }
+  }
+  const auto top_left = *view.camera.Project(T_world_camera.inverse() * Eigen::Vector3d(2.8, 0.2, 0.4));
+  const auto bottom_right = *view.camera.Project(T_world_camera.inverse() * Eigen::Vector3d(2.8, -0.2, 0.0));
+  const msg::Detection2D det = Box(0.5 * (top_left.x() + bottom_right.x()), 0.5 * (top_left.y() + bottom_right.y()),
+                                   bottom_right.x() - top_left.x() + 10, bottom_right.y() - top_left.y() + 10);
+  BoxCloud cloud;
+  const auto observation = BoxCloudProjector(BoxCloudOptions{}).Project(det, depth, view, &cloud);
+  ASSERT_TRUE(observation.has_value());
+  EXPECT_GT(cloud.points_world.size(), 50u);
+  for (const auto& p : cloud.points_world) EXPECT_NEAR(p.x(), 2.8, 0.02);  // wall and floor rejected
+  EXPECT_NEAR(observation->position.x(), 2.8, 0.02);
+  EXPECT_NEAR(observation->position.y(), 0.0, 0.03);
+  EXPECT_NEAR(observation->position.z(), 0.215, 0.03);     // floor clearance cuts the lowest 3 cm
+  EXPECT_NEAR(std::abs(observation->yaw), M_PI / 2, 0.05);  // the face runs along world y
+  EXPECT_NEAR(observation->size.x(), 0.4, 0.05);
+  EXPECT_NEAR(observation->size.z(), 0.37, 0.05);
+}
+
+TEST(Options, ValidateNamesTheField) {
+  DepthLookupOptions depth;
+  depth.gaussian_size = 6;
+  EXPECT_NE(depth.Validate().find("gaussian_size"), std::string::npos);
+  FloorRayOptions ray;
+  ray.bottom_fraction = 0.0;
+  EXPECT_NE(ray.Validate().find("bottom_fraction"), std::string::npos);
+  BoxCloudOptions cloud;
+  cloud.voxel_size = 0.0;
+  EXPECT_NE(cloud.Validate().find("voxel_size"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace semnav::projection
