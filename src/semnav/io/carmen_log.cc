@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cmath>
 
 #include "semnav/core/error.h"
 #include "semnav/io/internal/carmen_parse.h"
@@ -116,14 +117,23 @@ void CarmenReader::ParseLine(std::string_view tag, CarmenRecord* record) {
   }
 }
 
-std::vector<CarmenLaser> LoadScans(const std::filesystem::path& path, const CarmenReaderOptions& options) {
+std::vector<CarmenLaser> LoadScans(const std::filesystem::path& path, const CarmenReaderOptions& options,
+                                   std::map<std::string, std::string>* params) {
   CarmenReader reader(path, options);
   std::vector<CarmenLaser> scans;
   CarmenRecord record;
   while (reader.Next(&record)) {
     if (record.type == CarmenRecordType::kLaser && record.laser.has_pose) scans.push_back(record.laser);
+    if (record.type == CarmenRecordType::kParam && params != nullptr) (*params)[record.param.name] = record.param.value;
   }
   return scans;
+}
+
+double FrontLaserOffset(const std::map<std::string, std::string>& params) {
+  const auto it = params.find("robot_frontlaser_offset");
+  double offset = 0.0;
+  if (it == params.end() || !internal::TryParseDouble(it->second, &offset) || !std::isfinite(offset)) return 0.0;
+  return offset;
 }
 
 }  // namespace semnav::io

@@ -129,8 +129,14 @@ class CarmenReader {
 };
 
 // Every scan that has an odometry pose (FLASER, ROBOTLASER1), in file order: the input of SLAM and
-// scan-to-grid. Throws SemnavError like CarmenReader.
-std::vector<CarmenLaser> LoadScans(const std::filesystem::path& path, const CarmenReaderOptions& options = {});
+// scan-to-grid. Throws SemnavError like CarmenReader. If `params` is given it receives the log's PARAM
+// lines (name -> value; a later line wins).
+std::vector<CarmenLaser> LoadScans(const std::filesystem::path& path, const CarmenReaderOptions& options = {},
+                                   std::map<std::string, std::string>* params = nullptr);
+
+// PARAM robot_frontlaser_offset (forward offset of the laser from the robot centre, m), 0 if absent
+// or not a number: T_base_link_laser = (offset, 0, 0).
+double FrontLaserOffset(const std::map<std::string, std::string>& params);
 
 // True for the line types CarmenReader parses.
 bool IsKnownCarmenLineType(std::string_view tag);
