@@ -64,11 +64,7 @@ int RunDetect(const DetectArgs& args) {
   size_t total_detections = 0;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const ImageInput& input = inputs[i];
-    const cv::Mat image = cv::imread(input.path.string(), cv::IMREAD_COLOR);
-    if (image.empty()) {
-      throw SemnavError(MakeError(ErrorCode::kParseError, "cannot read image (missing, corrupt or not an image)")
-                            .WithFile(input.path.string()));
-    }
+    const cv::Mat image = OrThrow(ReadImage(input.path));
     msg::Image message;
     message.encoding = "bgr8";
     message.data = image;

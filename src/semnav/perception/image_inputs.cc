@@ -1,6 +1,11 @@
 #include "semnav/perception/image_inputs.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -33,6 +38,23 @@ Result<std::vector<ImageInput>> ReadTumList(const fs::path& folder) {
 }
 
 }  // namespace
+
+Result<cv::Mat> ReadImage(const fs::path& path) {
+  std::fflush(stderr);
+  const int saved = ::dup(STDERR_FILENO);
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+  cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (saved >= 0) {
+    ::dup2(saved, STDERR_FILENO);
+    ::close(saved);
+  }
+  if (null >= 0) ::close(null);
+  if (image.empty()) {
+    return MakeError(ErrorCode::kParseError, "cannot read image (missing, corrupt or not an image)").WithFile(path.string());
+  }
+  return image;
+}
 
 bool IsImageFile(const fs::path& path) {
   std::string ext = path.extension().string();
