@@ -10,10 +10,10 @@
 namespace semnav::nav {
 namespace {
 
-using Objects = std::vector<const SemanticObject*>;
+using Objects = std::vector<const MappedObject*>;
 
 std::string At(const Eigen::Vector3d& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
-std::string Label(const SemanticObject& o) { return fmt::format("{} #{} at {}", o.class_name, o.id, At(o.position)); }
+std::string Label(const MappedObject& o) { return fmt::format("{} {} at {}", o.class_name, o.id, At(o.position)); }
 
 std::string RoomList(const SemanticMap& map) {
   return map.rooms.empty() ? std::string("none") : fmt::format("{}", fmt::join(map.rooms.Numbers(), ", "));
@@ -36,7 +36,7 @@ Result<Reached> ReachableGoal(const Costmap& costmap, const CostField& field, co
 Result<Objects> OnSupport(const Objects& candidates, const SemanticMap& map, const std::string& support_class,
                           const TargetResolverOptions& options) {
   Objects supports;
-  for (const SemanticObject& o : map.objects) {
+  for (const MappedObject& o : map.objects) {
     if (o.class_name == support_class) supports.push_back(&o);
   }
   if (supports.empty()) {
@@ -45,10 +45,10 @@ Result<Objects> OnSupport(const Objects& candidates, const SemanticMap& map, con
                                                        DescribeClasses(map.objects)));
   }
   Objects kept;
-  for (const SemanticObject* c : candidates) {
-    const bool on = std::any_of(supports.begin(), supports.end(), [&](const SemanticObject* s) {
-      return std::abs(c->BottomZ() - s->TopZ()) <= options.support_height_tolerance &&
-             s->FootprintContains(c->position.head<2>(), options.support_margin);
+  for (const MappedObject* c : candidates) {
+    const bool on = std::any_of(supports.begin(), supports.end(), [&](const MappedObject* s) {
+      return std::abs(BottomZ(*c) - TopZ(*s)) <= options.support_height_tolerance &&
+             FootprintContains(*s, c->position.head<2>(), options.support_margin);
     });
     if (on) kept.push_back(c);
   }
@@ -60,7 +60,7 @@ Result<Objects> OnSupport(const Objects& candidates, const SemanticMap& map, con
 }
 
 // The room an object is in: its polygon, else the room of the nearest door plate.
-std::string RoomOf(const SemanticObject& o, const SemanticMap& map) {
+std::string RoomOf(const MappedObject& o, const SemanticMap& map) {
   if (const RoomEntry* room = map.rooms.RoomAt(o.position.head<2>())) return room->number;
   const DoorPlate* nearest = nullptr;
   for (const DoorPlate& p : map.door_plates) {
@@ -84,7 +84,7 @@ Result<Objects> InRoom(const Objects& candidates, const SemanticMap& map, const 
   }
   Objects kept;
   std::vector<std::string> elsewhere;
-  for (const SemanticObject* c : candidates) {
+  for (const MappedObject* c : candidates) {
     const std::string r = RoomOf(*c, map);
     if (r == room) kept.push_back(c);
     else elsewhere.push_back(r.empty() ? "outside the rooms" : "in " + r);
@@ -99,7 +99,7 @@ Result<Objects> InRoom(const Objects& candidates, const SemanticMap& map, const 
 Result<ResolvedTarget> ResolveObject(const ParsedCommand& command, const SemanticMap& map, const Costmap& costmap,
                                      const CostField& field, const TargetResolverOptions& options) {
   Objects candidates;
-  for (const SemanticObject& o : map.objects) {
+  for (const MappedObject& o : map.objects) {
     if (o.class_name == command.class_name) candidates.push_back(&o);
   }
   if (candidates.empty()) {
@@ -120,9 +120,9 @@ Result<ResolvedTarget> ResolveObject(const ParsedCommand& command, const Semanti
     candidates = *in;
     narrowed += " in room " + command.room;
   }
-  std::vector<std::pair<const SemanticObject*, Reached>> reached;
+  std::vector<std::pair<const MappedObject*, Reached>> reached;
   std::vector<std::string> failures;
-  for (const SemanticObject* c : candidates) {
+  for (const MappedObject* c : candidates) {
     auto r = ReachableGoal(costmap, field, c->position.head<2>(), c->yaw, options.goal, 0.5 * c->size.head<2>().norm());
     if (r.ok()) reached.emplace_back(c, *r);
     else failures.push_back(fmt::format("{}: {}", Label(*c), r.error().message));
@@ -140,7 +140,7 @@ Result<ResolvedTarget> ResolveObject(const ParsedCommand& command, const Semanti
   else {
     std::vector<std::string> others;
     for (std::size_t i = 1; i < reached.size(); ++i) {
-      others.push_back(fmt::format("#{} {:.1f} m", reached[i].first->id, reached[i].second.cost));
+      others.push_back(fmt::format("{} {:.1f} m", reached[i].first->id, reached[i].second.cost));
     }
     for (const std::string& f : failures) others.push_back(f);
     why = fmt::format("the nearest by path of {} {}s{} ({:.1f} m; others: {})", candidates.size(), best->class_name,
@@ -205,10 +205,10 @@ Status TargetResolverOptions::Validate() const {
   return Status::Ok();
 }
 
-std::string DescribeClasses(const std::vector<SemanticObject>& objects) {
+std::string DescribeClasses(const std::vector<MappedObject>& objects) {
   if (objects.empty()) return "no objects";
   std::map<std::string, int> counts;
-  for (const SemanticObject& o : objects) ++counts[o.class_name];
+  for (const MappedObject& o : objects) ++counts[o.class_name];
   std::vector<std::pair<std::string, int>> sorted(counts.begin(), counts.end());
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
   std::vector<std::string> parts;

@@ -34,7 +34,7 @@ struct TargetResolverOptions {
 
 struct ResolvedTarget {
   bool is_room = false;
-  int id = -1;                 // object id; -1 for a room
+  std::string id;              // object id; empty for a room
   std::string class_name;      // COCO class, or "door plate" / "room" for a room
   std::string room;            // the room number for a room target
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -47,6 +47,6 @@ Result<ResolvedTarget> ResolveTarget(const ParsedCommand& command, const Semanti
                                      const CostField& field, const TargetResolverOptions& options);
 
 // "chair x4, cup x3, tv x2" (most frequent first): for errors and reports.
-std::string DescribeClasses(const std::vector<SemanticObject>& objects);
+std::string DescribeClasses(const std::vector<MappedObject>& objects);
 
 }  // namespace semnav::nav

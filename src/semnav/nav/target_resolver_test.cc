@@ -7,9 +7,9 @@
 namespace semnav::nav {
 namespace {
 
-SemanticObject Object(int id, const std::string& cls, Eigen::Vector3d center, Eigen::Vector3d size, double yaw = 0) {
-  SemanticObject o;
-  o.id = id;
+MappedObject Object(int id, const std::string& cls, Eigen::Vector3d center, Eigen::Vector3d size, double yaw = 0) {
+  MappedObject o;
+  o.id = cls + "_" + std::to_string(id);
   o.class_name = cls;
   o.position = center;
   o.size = size;
@@ -31,9 +31,9 @@ class ResolverTest : public ::testing::Test {
     map_.rooms = RoomTable({{"801", "west", {{0, 0}, {2.05, 0}, {2.05, 4}, {0, 4}}},
                             {"802", "east", {{2.05, 0}, {8, 0}, {8, 4}, {2.05, 4}}}});
   }
-  void Add(const SemanticObject& o) {
+  void Add(const MappedObject& o) {
     map_.objects.push_back(o);
-    if (o.BottomZ() < 0.3) {  // what the laser sees: the object's footprint is an obstacle
+    if (BottomZ(o) < 0.3) {  // what the laser sees: the object's footprint is an obstacle
       testing::FillBox(map_.grid, (o.position - 0.5 * o.size).head<2>(), (o.position + 0.5 * o.size).head<2>());
     }
   }
@@ -50,14 +50,14 @@ class ResolverTest : public ::testing::Test {
 TEST_F(ResolverTest, AmbiguityGoesToTheShorterPathNotTheCloserObject) {
   const auto target = Resolve("go to the chair");
   ASSERT_TRUE(target.ok()) << target.error().ToString();
-  EXPECT_EQ(target->id, 2);  // chair 1 is nearer in a straight line (1.6 m vs 2.3 m)
+  EXPECT_EQ(target->id, "chair_2");  // chair 1 is nearer in a straight line (1.6 m vs 2.3 m)
   EXPECT_LT(target->path_cost, 3.0);
   EXPECT_NE(target->reason.find("nearest by path of 2 chairs"), std::string::npos) << target->reason;
-  EXPECT_NE(target->reason.find("#1 "), std::string::npos) << target->reason;
+  EXPECT_NE(target->reason.find("chair_1 "), std::string::npos) << target->reason;
   // The same command from the far side of the wall picks chair 1.
   const auto other = Resolve("the nearest chair", Pose2(3.5, 0.5, 0.0));
   ASSERT_TRUE(other.ok());
-  EXPECT_EQ(other->id, 1);
+  EXPECT_EQ(other->id, "chair_1");
 }
 
 TEST_F(ResolverTest, GoalIsSafeReachableAndFacesTheObject) {
@@ -73,10 +73,10 @@ TEST_F(ResolverTest, GoalIsSafeReachableAndFacesTheObject) {
 TEST_F(ResolverTest, OnTheTableNarrowsTheCandidates) {
   const auto nearest = Resolve("bring me a cup");
   ASSERT_TRUE(nearest.ok());
-  EXPECT_EQ(nearest->id, 5);  // the floor cup is much nearer
+  EXPECT_EQ(nearest->id, "cup_5");  // the floor cup is much nearer
   const auto on_table = Resolve("the cup on the table");
   ASSERT_TRUE(on_table.ok()) << on_table.error().ToString();
-  EXPECT_EQ(on_table->id, 4);
+  EXPECT_EQ(on_table->id, "cup_4");
   EXPECT_NE(on_table->reason.find("the only one of 2 cups on a dining table"), std::string::npos) << on_table->reason;
   const auto none = Resolve("the chair on the table");
   ASSERT_FALSE(none.ok());
@@ -86,7 +86,7 @@ TEST_F(ResolverTest, OnTheTableNarrowsTheCandidates) {
 TEST_F(ResolverTest, InRoomUsesRoomPolygons) {
   const auto east = Resolve("the chair in room 802");
   ASSERT_TRUE(east.ok()) << east.error().ToString();
-  EXPECT_EQ(east->id, 1);
+  EXPECT_EQ(east->id, "chair_1");
   const auto missing = Resolve("the table in room 801");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("no dining table in room 801"), std::string::npos) << missing.error().message;
@@ -127,7 +127,7 @@ TEST_F(ResolverTest, UnreachableObjectsAreReported) {
   const auto target = Resolve("the chair in room 802");
   ASSERT_FALSE(target.ok());
   EXPECT_EQ(target.error().code, ErrorCode::kGoalUnreachable);
-  EXPECT_NE(target.error().message.find("no chair in room 802 can be reached: chair #1"), std::string::npos)
+  EXPECT_NE(target.error().message.find("no chair in room 802 can be reached: chair chair_1"), std::string::npos)
       << target.error().message;
 }
 
