@@ -35,6 +35,10 @@ if(SEMNAV_TESTING_SOURCES)
 endif()
 
 configure_file(src/semnav/core/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/semnav/core/version.h" @ONLY)
+# The simulator's built-in world, embedded into the binary (re-generated when the YAML changes).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/office.yaml")
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/data/worlds/office.yaml" SEMNAV_BUILTIN_WORLD_TEXT)
+configure_file(cmake/builtin_world.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/semnav/sim/builtin_world_data.h" @ONLY)
 
 add_library(semnav STATIC ${SEMNAV_LIB_SOURCES})
 target_include_directories(semnav PUBLIC
