@@ -5,20 +5,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "semnav/core/atomic_file.h"
-#include "semnav/sim/internal/carmen_lines.h"
 #include "semnav/sim/internal/ground_truth_files.h"
 
 namespace semnav::sim {
 namespace {
 
 using nlohmann::json;
-
-std::string TumPose(Time stamp, const Pose3& pose) {
-  const Eigen::Vector3d& t = pose.translation();
-  const Eigen::Quaterniond& q = pose.rotation();
-  return fmt::format("{} {:.6f} {:.6f} {:.6f} {:.7f} {:.7f} {:.7f} {:.7f}\n", StampText(stamp), t.x(), t.y(), t.z(),
-                     q.x(), q.y(), q.z(), q.w());
-}
 
 json PoseJson(const Pose2& p) { return json::array({p.x(), p.y(), p.theta()}); }
 
@@ -64,27 +56,39 @@ json DetectionsJson(const std::string& image, Time stamp, const std::vector<Simu
 
 }  // namespace
 
-std::string StampText(Time stamp) { return fmt::format("{:.6f}", stamp.seconds()); }
+std::string StampText(Time stamp) {
+  // Integer arithmetic: a double has only ~2e-7 s of resolution at Unix-epoch magnitudes.
+  const std::int64_t us = (stamp.nanoseconds() + 500) / 1000;
+  return fmt::format("{}.{:06d}", us / 1000000, us % 1000000);
+}
 
 DatasetWriter::DatasetWriter(std::filesystem::path root, const World& world, std::string world_yaml)
-    : root_(std::move(root)), world_(&world), world_yaml_(std::move(world_yaml)) {}
+    : root_(std::move(root)), world_(&world), world_yaml_(std::move(world_yaml)), carmen_(root_ / "log.clf", "semnav-sim") {}
 
 void DatasetWriter::AddParams(const std::vector<std::pair<std::string, std::string>>& params) {
-  for (const auto& [name, value] : params) carmen_ += internal::CarmenParamLine(name, value);
+  for (const auto& [name, value] : params) carmen_.WriteParam(name, value, Time());
 }
 
 void DatasetWriter::AddOdometry(Time stamp, const Pose2& odometry, double tv, double rv, std::int64_t left_ticks,
                                 std::int64_t right_ticks, const Pose2& truth) {
-  carmen_ += internal::CarmenTicksLine(left_ticks, right_ticks, stamp);
-  carmen_ += internal::CarmenOdomLine(odometry, tv, rv, stamp);
-  carmen_ += internal::CarmenTruePosLine(truth, odometry, stamp);
-  trajectory_ += TumPose(stamp, Pose3::FromPose2(truth));
-  odometry_ += TumPose(stamp, Pose3::FromPose2(odometry));
+  msg::WheelTicks ticks;
+  ticks.header.stamp = stamp;
+  ticks.left = left_ticks;
+  ticks.right = right_ticks;
+  carmen_.WriteTicks(ticks);
+  msg::Odometry odom;
+  odom.header.stamp = stamp;
+  odom.header.frame_id = msg::kOdomFrame;
+  odom.pose = odometry;
+  odom.twist = {tv, rv};
+  carmen_.WriteOdometry(odom);
+  trajectory_.push_back({stamp, Pose3::FromPose2(truth)});
+  odometry_.push_back({stamp, Pose3::FromPose2(odometry)});
 }
 
 void DatasetWriter::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
   // Raw-log convention: both FLASER pose triples are the odometry of the robot (not of the laser).
-  carmen_ += internal::CarmenLaserLine(scan, odometry, odometry, scan.header.stamp);
+  if (!carmen_.WriteFlaser(scan, odometry, odometry).ok()) carmen_.WriteRobotLaser(scan, odometry, odometry);
   ++scans_;
 }
 
@@ -109,11 +113,12 @@ Status DatasetWriter::AddFrame(const std::string& camera, const CameraSpec& spec
       text.associations += stamp + " " + rgb_name + " " + stamp + " " + depth_name + "\n";
     }
   }
-  text.groundtruth += TumPose(frame.stamp, frame.T_world_camera);
+  text.groundtruth.push_back({frame.stamp, frame.T_world_camera});
   const std::string detections_name = "detections/" + camera + "/" + stamp + ".json";
   const json detections = DetectionsJson(camera + "/" + rgb_name, frame.stamp, frame.detections);
   if (Status s = WriteFileAtomically(root_ / detections_name, detections.dump() + "\n"); !s.ok()) return s;
   json entry = {{"stamp", frame.stamp.seconds()},
+                {"stamp_ns", frame.stamp.nanoseconds()},
                 {"rgb", frame.bgr ? json(camera + "/" + rgb_name) : json(nullptr)},
                 {"depth", frame.bgr && has_depth ? json(camera + "/" + depth_name) : json(nullptr)},
                 {"detections", detections_name},
@@ -131,7 +136,7 @@ Status DatasetWriter::WriteCameraFolder(const std::string& name, const CameraTex
   std::vector<std::pair<std::string, std::string>> files = {
       {"rgb.txt", "# color images\n" + header + text.rgb},
       {"groundtruth.txt", "# ground truth trajectory of the camera optical frame in the map frame\n"
-                          "# file: 'semnav sim'\n# timestamp tx ty tz qx qy qz qw\n" + text.groundtruth},
+                          "# file: 'semnav sim'\n" + io::FormatTumTrajectory(text.groundtruth)},
       {"camera_info.yaml", internal::CameraInfoYaml(name, text.spec.intrinsics)},
       {"T_base_camera.yaml", internal::ExtrinsicsYaml(text.spec.T_base_camera)}};
   if (text.has_depth) {
@@ -146,13 +151,12 @@ Status DatasetWriter::WriteCameraFolder(const std::string& name, const CameraTex
 
 Status DatasetWriter::WriteGroundTruth() const {
   const std::filesystem::path gt = root_ / "ground_truth";
-  const std::string tum_header = "# timestamp tx ty tz qx qy qz qw\n";
   for (const auto& [file, content] :
        std::vector<std::pair<std::string, std::string>>{
            {"objects.json", internal::ObjectsJson(*world_).dump(2) + "\n"},
            {"rooms.json", internal::RoomsJson(*world_).dump(2) + "\n"},
-           {"trajectory.txt", "# ground truth T_map_base_link\n" + tum_header + trajectory_},
-           {"odometry.txt", "# wheel odometry T_odom_base_link (seed 000 eq. 1-4)\n" + tum_header + odometry_}}) {
+           {"trajectory.txt", "# ground truth T_map_base_link\n" + io::FormatTumTrajectory(trajectory_)},
+           {"odometry.txt", "# wheel odometry T_odom_base_link (seed 000 eq. 1-4)\n" + io::FormatTumTrajectory(odometry_)}}) {
     if (Status s = WriteFileAtomically(gt / file, content); !s.ok()) return s;
   }
   return internal::WriteOccupancyMap(*world_, 0.05, gt / "map.yaml");
@@ -160,7 +164,7 @@ Status DatasetWriter::WriteGroundTruth() const {
 
 Status DatasetWriter::Finish(const json& summary) {
   if (Status s = WriteFileAtomically(root_ / "world.yaml", world_yaml_); !s.ok()) return s;
-  if (Status s = WriteFileAtomically(root_ / "log.clf", carmen_); !s.ok()) return s;
+  if (Status s = carmen_.Close(); !s.ok()) return s;
   json index = {{"schema_version", 1},
                 {"generator", "semnav sim"},
                 {"world", "world.yaml"},

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "semnav/core/error.h"
+#include "semnav/io/carmen_writer.h"
+#include "semnav/io/tum_trajectory.h"
 #include "semnav/messages/laser_scan.h"
 #include "semnav/sim/detector.h"
 #include "semnav/sim/world.h"
@@ -38,6 +40,7 @@ class DatasetWriter {
   void AddParams(const std::vector<std::pair<std::string, std::string>>& params);
   void AddOdometry(Time stamp, const Pose2& odometry, double tv, double rv, std::int64_t left_ticks,
                    std::int64_t right_ticks, const Pose2& truth);
+  // FLASER when the scan has FLASER geometry (180 degrees, ends included), else ROBOTLASER1.
   void AddScan(const msg::LaserScan& scan, const Pose2& odometry);
   // `camera` is "rgbd" or "mono"; `spec` its calibration.
   Status AddFrame(const std::string& camera, const CameraSpec& spec, const CameraFrame& frame);
@@ -48,7 +51,8 @@ class DatasetWriter {
   struct CameraText {
     CameraSpec spec;
     bool has_depth = false;
-    std::string rgb, depth, associations, groundtruth;
+    std::string rgb, depth, associations;
+    std::vector<io::StampedPose3> groundtruth;
     nlohmann::json frames = nlohmann::json::array();
   };
   Status WriteCameraFolder(const std::string& name, const CameraText& text) const;
@@ -57,9 +61,9 @@ class DatasetWriter {
   std::filesystem::path root_;
   const World* world_;
   std::string world_yaml_;
-  std::string carmen_;
-  std::string trajectory_;
-  std::string odometry_;
+  io::CarmenWriter carmen_;
+  std::vector<io::StampedPose3> trajectory_;
+  std::vector<io::StampedPose3> odometry_;
   std::map<std::string, CameraText> cameras_;
   int scans_ = 0;
 };

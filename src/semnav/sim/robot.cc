@@ -90,28 +90,13 @@ void WheelEncoders::Advance(const Twist& twist, double dt, std::mt19937_64& rng)
 std::int64_t WheelEncoders::left() const { return static_cast<std::int64_t>(std::floor(left_counts_)); }
 std::int64_t WheelEncoders::right() const { return static_cast<std::int64_t>(std::floor(right_counts_)); }
 
-WheelOdometry::WheelOdometry(const RobotSpec& robot, const Pose2& start) : robot_(robot), pose_(start) {}
-
-double WheelOdometry::MetresPerPulse() const {
-  return kPi * robot_.wheel_diameter / (robot_.gear_ratio * robot_.encoder_resolution);
-}
-
-void WheelOdometry::Update(std::int64_t left, std::int64_t right) {
-  if (!initialised_) {
-    initialised_ = true;
-    last_left_ = left;
-    last_right_ = right;
-    return;
-  }
-  const double delta = MetresPerPulse();                                  // eq. 1
-  const double d_left = delta * static_cast<double>(left - last_left_);   // eq. 2
-  const double d_right = delta * static_cast<double>(right - last_right_);
-  last_left_ = left;
-  last_right_ = right;
-  const double d = 0.5 * (d_left + d_right);                              // eq. 3
-  const double dtheta = (d_right - d_left) / robot_.axle_length;
-  const double heading = pose_.theta() + dtheta;                          // eq. 4
-  pose_ = Pose2(pose_.x() + d * std::cos(heading), pose_.y() + d * std::sin(heading), heading);
+slam::WheelOdometryOptions NominalOdometry(const RobotSpec& robot) {
+  slam::WheelOdometryOptions options;
+  options.encoder_resolution = robot.encoder_resolution;
+  options.gear_ratio = robot.gear_ratio;
+  options.wheel_diameter = robot.wheel_diameter;
+  options.wheel_base = robot.axle_length;
+  return options;
 }
 
 }  // namespace semnav::sim

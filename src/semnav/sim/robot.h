@@ -2,7 +2,7 @@
 
 // The simulated differential-drive robot: a turn-then-drive waypoint follower, exact ground-truth
 // motion, and wheel encoders whose counts carry the errors real odometry has (seed 000 eq. 1-4 are
-// applied to them by WheelOdometry): wheel diameters that differ from the nominal D (a systematic
+// applied to them by slam::WheelOdometry): wheel diameters that differ from the nominal D (a systematic
 // drift in distance and heading), an effective axle length other than W (rotation drift), and
 // random slip that grows while turning.
 
@@ -14,6 +14,7 @@
 #include "semnav/core/error.h"
 #include "semnav/core/pose2.h"
 #include "semnav/sim/world.h"
+#include "semnav/slam/wheel_odometry.h"
 
 namespace semnav::sim {
 
@@ -73,22 +74,7 @@ class WheelEncoders {
   double right_counts_ = 0.0;
 };
 
-// Seed 000 eq. 1-4: pose from encoder increments with the nominal D, W, P, eta.
-class WheelOdometry {
- public:
-  explicit WheelOdometry(const RobotSpec& robot, const Pose2& start = Pose2());
-  // Feeds cumulative counts; the first call only initialises.
-  void Update(std::int64_t left, std::int64_t right);
-  const Pose2& pose() const { return pose_; }
-  // Eq. 1: distance per encoder pulse, delta = pi D / (eta P).
-  double MetresPerPulse() const;
-
- private:
-  RobotSpec robot_;
-  Pose2 pose_;
-  bool initialised_ = false;
-  std::int64_t last_left_ = 0;
-  std::int64_t last_right_ = 0;
-};
+// Options of slam::WheelOdometry (seed 000 eq. 1-4) for the robot's nominal D, W, P and eta.
+slam::WheelOdometryOptions NominalOdometry(const RobotSpec& robot);
 
 }  // namespace semnav::sim

@@ -123,8 +123,15 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
   RouteFollower follower(robot, options.follower, route.waypoints);
   WheelEncoders encoders(robot, options.encoders);
   Pose2 truth(route.waypoints.front(), route.start_yaw);
-  WheelOdometry odometry(robot, truth);  // T_map_odom = identity at the start
-  odometry.Update(encoders.left(), encoders.right());
+  slam::WheelOdometry odometry(NominalOdometry(robot), truth);  // T_map_odom = identity at the start
+  const auto update_odometry = [&](Time stamp) {
+    msg::WheelTicks ticks;
+    ticks.header.stamp = stamp;
+    ticks.left = encoders.left();
+    ticks.right = encoders.right();
+    odometry.Update(ticks);
+  };
+  update_odometry(Time::FromSeconds(options.start_time));
   Twist twist;
   Schedule odom_schedule{PeriodNs(options.odometry_rate)}, laser_schedule{PeriodNs(world.laser.rate)};
   const std::int64_t step_ns = std::llround(options.step * 1e9);
@@ -187,7 +194,7 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
     summary.distance_m += (next.translation() - truth.translation()).norm();
     truth = next;
     encoders.Advance(twist, options.step, motion_rng);
-    odometry.Update(encoders.left(), encoders.right());
+    update_odometry(stamp);
     summary.motion_seconds += Seconds(t0);
     if (progress && follower.next_waypoint() != reported_waypoint) {
       reported_waypoint = follower.next_waypoint();
