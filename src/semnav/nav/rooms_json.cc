@@ -73,19 +73,33 @@ DoorPlate ReadPlate(const Reader& r, const json& j, const std::string& f) {
   return plate;
 }
 
+// The simulator's ground_truth/rooms.json lists doors: {"room", "center", "width", "plate": {"text",
+// "position", "facing_yaw"}}. Each plate is read as a door plate known from the plan (0 votes).
+DoorPlate ReadDoor(const Reader& r, const json& j, const std::string& f) {
+  r.OnlyKeys(j, f, {"room", "center", "width", "plate"});
+  const json& plate_json = r.Get(j, f, "plate");
+  r.OnlyKeys(plate_json, f + ".plate", {"text", "position", "facing_yaw"});
+  DoorPlate plate;
+  plate.number = r.String(r.Get(plate_json, f + ".plate", "text"), f + ".plate.text");
+  const auto p = r.Numbers(r.Get(plate_json, f + ".plate", "position"), f + ".plate.position", 3);
+  plate.position = {p[0], p[1], p[2]};
+  plate.facing_yaw = r.Number(r.Get(plate_json, f + ".plate", "facing_yaw"), f + ".plate.facing_yaw");
+  return plate;
+}
+
 }  // namespace
 
 Result<RoomsFile> ParseRoomsJson(const std::string& text, const std::string& source) {
   const Reader r{source};
   try {
     const json j = json::parse(text);
-    r.OnlyKeys(j, "", {"schema_version", "frame", "rooms", "door_plates"});
+    r.OnlyKeys(j, "", {"schema_version", "frame", "rooms", "door_plates", "doors"});
     if (r.Number(r.Get(j, "", "schema_version"), "schema_version") != kRoomsSchemaVersion) {
       r.Fail("schema_version", fmt::format("unsupported (this semnav reads {})", kRoomsSchemaVersion));
     }
     if (j.contains("frame") && r.String(j.at("frame"), "frame") != "map") r.Fail("frame", "must be \"map\"");
     RoomsFile file;
-    for (const char* key : {"rooms", "door_plates"}) {
+    for (const char* key : {"rooms", "door_plates", "doors"}) {
       if (j.contains(key) && !j.at(key).is_array()) r.Fail(key, "expected an array");
     }
     if (j.contains("rooms")) {
@@ -96,6 +110,11 @@ Result<RoomsFile> ParseRoomsJson(const std::string& text, const std::string& sou
     if (j.contains("door_plates")) {
       for (std::size_t i = 0; i < j.at("door_plates").size(); ++i) {
         file.door_plates.push_back(ReadPlate(r, j.at("door_plates")[i], fmt::format("door_plates[{}]", i)));
+      }
+    }
+    if (j.contains("doors")) {
+      for (std::size_t i = 0; i < j.at("doors").size(); ++i) {
+        file.door_plates.push_back(ReadDoor(r, j.at("doors")[i], fmt::format("doors[{}]", i)));
       }
     }
     return file;

@@ -4,7 +4,9 @@
 //   {"schema_version": 1, "frame": "map",
 //    "rooms": [{"number": "805", "name": "office 805", "polygon": [[x, y], ...]}],
 //    "door_plates": [{"number": "805", "position": [x, y, z], "facing_yaw": 1.57, "votes": 5, "reads": 6}]}
-// "rooms" is the room-number table (seed 003), "door_plates" the fused plates (rooms.h). Unknown keys
+// "rooms" is the room-number table (seed 003), "door_plates" the fused plates (rooms.h). The
+// simulator's ground_truth/rooms.json (its "doors" with their plates) is read too: each door's plate
+// becomes a DoorPlate with 0 votes (known from the plan, not read). Unknown keys
 // and bad fields are errors naming the field: "rooms.json: door_plates[1].position: expected 3 numbers".
 
 #include <filesystem>
