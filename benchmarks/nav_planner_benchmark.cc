@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <unistd.h>
@@ -30,6 +31,8 @@ using namespace semnav::nav;
 using Clock = std::chrono::steady_clock;
 
 double Ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+// Process CPU time: wall time is distorted when the machine is shared.
+double CpuMs() { return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 double Percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -70,22 +73,27 @@ int main(int argc, char** argv) {
   }
   std::mt19937 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, free_cells.size() - 1);
-  std::vector<double> astar_ms, dijkstra_ms, smooth_ms, expanded_ratio, astar_err, smooth_vs_raw, smooth_vs_opt, lengths;
+  std::vector<double> astar_cpu, dijkstra_cpu, astar_ms, dijkstra_ms, smooth_ms, expanded_ratio, astar_err, smooth_vs_raw, smooth_vs_opt, lengths;
   int skipped = 0;
   std::vector<Eigen::Vector2d> raw_points;
   while (static_cast<int>(astar_ms.size()) < pairs) {
     const Pose2 start(costmap.CellCenter(costmap.CellOf(free_cells[pick(rng)])), 0.0);
     const Pose2 goal(costmap.CellCenter(costmap.CellOf(free_cells[pick(rng)])), 0.0);
     auto t0 = Clock::now();
+    double c0 = CpuMs();
     const auto exact = dijkstra->Plan(costmap, start, goal);
     const double d_ms = Ms(t0);
+    const double d_cpu = CpuMs() - c0;
     if (!exact.ok()) {  // a closed-off pocket: not a planning query
       ++skipped;
       continue;
     }
     t0 = Clock::now();
+    c0 = CpuMs();
     const Path a = astar->Plan(costmap, start, goal).ValueOrThrow();
     astar_ms.push_back(Ms(t0));
+    astar_cpu.push_back(CpuMs() - c0);
+    dijkstra_cpu.push_back(d_cpu);
     t0 = Clock::now();
     const Path s = SmoothPath(costmap, a, PathSmoothingOptions{});
     smooth_ms.push_back(Ms(t0));
@@ -107,8 +115,10 @@ int main(int argc, char** argv) {
                fmt::format(fmt::runtime(fmt_spec), Percentile(v, 0.95)),
                fmt::format(fmt::runtime(fmt_spec), *std::max_element(v.begin(), v.end())));
   };
-  row("A* planning time (ms)", astar_ms, "{:.2f}");
-  row("Dijkstra planning time (ms)", dijkstra_ms, "{:.2f}");
+  row("A* planning time, wall (ms)", astar_ms, "{:.2f}");
+  row("A* planning time, CPU (ms)", astar_cpu, "{:.2f}");
+  row("Dijkstra planning time, wall (ms)", dijkstra_ms, "{:.2f}");
+  row("Dijkstra planning time, CPU (ms)", dijkstra_cpu, "{:.2f}");
   row("smoothing time (ms)", smooth_ms, "{:.2f}");
   row("A* / Dijkstra cells expanded", expanded_ratio, "{:.3f}");
   row("A* cost - optimal (%)", astar_err, "{:.4f}");

@@ -30,6 +30,22 @@ std::vector<Eigen::Vector2d> Points(const std::vector<Pose2>& poses) {
   return points;
 }
 
+// Drops the interior points of straight runs (where the step direction does not change). The
+// polyline, and so its continuous cost, is unchanged; the shortcut search then works on the corners
+// only, instead of re-checking every cell of a long corridor run from every anchor.
+std::vector<Eigen::Vector2d> Corners(const std::vector<Eigen::Vector2d>& points) {
+  if (points.size() <= 2) return points;
+  std::vector<Eigen::Vector2d> corners = {points.front()};
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d a = points[i] - points[i - 1];
+    const Eigen::Vector2d b = points[i + 1] - points[i];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (std::abs(cross) > 1e-9 * a.norm() * b.norm() || a.dot(b) <= 0.0) corners.push_back(points[i]);
+  }
+  corners.push_back(points.back());
+  return corners;
+}
+
 }  // namespace
 
 Status PathSmoothingOptions::Validate() const {
@@ -50,7 +66,7 @@ bool SegmentIsFree(const Costmap& costmap, const Eigen::Vector2d& a, const Eigen
 }
 
 Path SmoothPath(const Costmap& costmap, const Path& path, const PathSmoothingOptions& options) {
-  const std::vector<Eigen::Vector2d> points = Points(path.poses);
+  const std::vector<Eigen::Vector2d> points = Corners(Points(path.poses));
   Path smoothed = path;
   smoothed.cells.clear();
   if (!options.enabled || points.size() <= 2) {
