@@ -22,16 +22,4 @@ cv::Scalar ClassColor(const std::string& class_name) {
           static_cast<double>(40 + (h / 32400) % 180)};
 }
 
-Eigen::Vector3d DefaultClassSize(const std::string& class_name) {
-  static const std::map<std::string, Eigen::Vector3d> kSizes = {
-      {"chair", {0.5, 0.5, 0.9}},        {"couch", {1.8, 0.8, 0.8}},   {"tv", {0.6, 0.15, 0.4}},
-      {"dining table", {1.4, 0.8, 0.75}}, {"bed", {2.0, 1.5, 0.5}},      {"bottle", {0.08, 0.08, 0.25}},
-      {"cup", {0.09, 0.09, 0.1}},        {"keyboard", {0.45, 0.15, 0.03}}, {"laptop", {0.35, 0.25, 0.03}},
-      {"potted plant", {0.4, 0.4, 0.7}}, {"book", {0.2, 0.15, 0.04}},   {"person", {0.5, 0.4, 1.7}},
-      {"refrigerator", {0.7, 0.7, 1.8}}, {"toilet", {0.4, 0.7, 0.8}},   {"sink", {0.6, 0.5, 0.2}},
-  };
-  const auto it = kSizes.find(class_name);
-  return it != kSizes.end() ? it->second : Eigen::Vector3d(0.4, 0.4, 0.4);
-}
-
 }  // namespace semnav::objects

@@ -15,8 +15,8 @@
 #include <map>
 
 #include "semnav/objects/assignment.h"
-#include "semnav/objects/class_style.h"
 #include "semnav/objects/internal/backends.h"
+#include "semnav/projection/class_priors.h"
 
 namespace semnav::objects::internal {
 namespace {
@@ -152,7 +152,7 @@ class SemnavFusion final : public FusionBackend {
   // The measured extent with the median footprint area (robust to partial and over-grown views), or
   // the class's typical size when no projector measured one.
   static ExtentSample RepresentativeExtent(const Hypothesis& h) {
-    if (h.extents.empty()) return {DefaultClassSize(h.class_name), 0.0};
+    if (h.extents.empty()) return {projection::DefaultClassSize(h.class_name), 0.0};
     std::vector<ExtentSample> sorted = h.extents;
     std::sort(sorted.begin(), sorted.end(),
               [](const auto& a, const auto& b) { return a.size.x() * a.size.y() < b.size.x() * b.size.y(); });

@@ -24,6 +24,29 @@ std::string BoxCloudOptions::Validate() const {
   return {};
 }
 
+namespace {
+
+// The cloud's extent across and along the horizontal viewing direction, then the centre shift.
+void ShiftCloudCentre(ObjectObservation& observation, const std::vector<Eigen::Vector3d>& points,
+                      const Eigen::Vector3d& camera_position, const CentreShiftOptions& options) {
+  Eigen::Vector2d along = (observation.position - camera_position).head<2>();
+  if (along.norm() < 1e-6) return;
+  along.normalize();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  double a_lo = std::numeric_limits<double>::infinity(), a_hi = -a_lo, c_lo = a_lo, c_hi = -a_lo;
+  for (const auto& p : points) {
+    const double a = p.head<2>().dot(along);
+    const double c = p.head<2>().dot(across);
+    a_lo = std::min(a_lo, a);
+    a_hi = std::max(a_hi, a);
+    c_lo = std::min(c_lo, c);
+    c_hi = std::max(c_hi, c);
+  }
+  ShiftSurfaceToCentre(observation, camera_position, c_hi - c_lo, a_hi - a_lo, options);
+}
+
+}  // namespace
+
 BoxCloudProjector::BoxCloudProjector(const BoxCloudOptions& options) : options_(options) {
   const std::string problem = options_.Validate();
   SEMNAV_CHECK(problem.empty(), "BoxCloudOptions: " + problem);
@@ -86,6 +109,7 @@ std::optional<ObjectObservation> BoxCloudProjector::Project(const msg::Detection
   observation.size = box.size;
   observation.yaw = box.yaw;
   observation.has_extent = true;
+  ShiftCloudCentre(observation, points, T_world_camera.translation(), options_.centre_shift);
   if (cloud != nullptr) cloud->points_world = std::move(points);
   return observation;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "semnav/messages/image.h"
+#include "semnav/projection/class_priors.h"
 #include "semnav/projection/internal/depth_cluster.h"
 #include "semnav/projection/observation.h"
 
@@ -36,6 +37,9 @@ struct BoxCloudOptions {
   double depth_sigma_quadratic = 0.005; // m per m^2
   double model_sigma = 0.05;            // m
   internal::DepthClusterOptions cluster;
+  // One view covers the near faces only: move the centre by the unseen part of the assumed extent
+  // along the viewing ray (class_priors.h).
+  CentreShiftOptions centre_shift;
 
   std::string Validate() const;
 };

@@ -102,6 +102,8 @@ std::optional<ObjectObservation> DepthLookupProjector::Project(const msg::Detect
   observation.score = detection.score;
   observation.position = T_world_camera * p_camera;
   observation.covariance = CovarianceToWorld(T_world_camera, covariance_camera);
+  const double lateral_width = detection.bbox.size_x * (*z) / view.camera.intrinsics().fx;
+  ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift);
   return observation;
 }
 

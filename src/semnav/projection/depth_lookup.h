@@ -14,6 +14,7 @@
 #include <string>
 
 #include "semnav/messages/image.h"
+#include "semnav/projection/class_priors.h"
 #include "semnav/projection/internal/depth_cluster.h"
 #include "semnav/projection/observation.h"
 
@@ -38,6 +39,8 @@ struct DepthLookupOptions {
   // not at its centre, and the box centre is not the object's centre.
   double model_sigma = 0.05;            // m
   internal::DepthClusterOptions cluster;
+  // The depth is the object's front surface: move the point to the estimated centre (class_priors.h).
+  CentreShiftOptions centre_shift;
 
   // Empty when valid, else what is wrong (field: reason).
   std::string Validate() const;

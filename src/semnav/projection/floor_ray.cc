@@ -77,6 +77,12 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
   observation.position = *point;
   observation.covariance = J * variances.asDiagonal() * J.transpose() +
                            options_.model_sigma * options_.model_sigma * Eigen::Matrix3d::Identity();
+  if (options_.centre_shift.enabled) {
+    const double range = (T_world_camera.inverse() * *point).z();  // along the optical axis
+    const double lateral_width = detection.bbox.size_x * range / view.camera.intrinsics().fx;
+    ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift);
+    observation.position.z() = options_.floor_z + 0.5 * DefaultClassSize(detection.class_name).z();
+  }
   return observation;
 }
 

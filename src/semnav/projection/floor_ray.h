@@ -12,6 +12,7 @@
 #include <string>
 
 #include "semnav/messages/image.h"
+#include "semnav/projection/class_priors.h"
 #include "semnav/projection/observation.h"
 
 namespace semnav::projection {
@@ -34,6 +35,9 @@ struct FloorRayOptions {
   double height_sigma = 0.01;  // m
   double model_sigma = 0.05;   // m, isotropic: the contact point is not the object's centre
   double floor_z = 0.0;        // m, the floor plane in the map frame (seed 002: 0)
+  // The box bottom is the object's front contact: move the point to the estimated centre
+  // (class_priors.h) and lift it to half the class's typical height.
+  CentreShiftOptions centre_shift;
 
   std::string Validate() const;
 };

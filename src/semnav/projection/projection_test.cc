@@ -60,6 +60,7 @@ TEST(DepthLookup, KnownDepthAndPoseLandOnTheKnownWorldPoint) {
   for (const auto method : {DepthLookupOptions::Method::kGaussian, DepthLookupOptions::Method::kRobustMedian}) {
     DepthLookupOptions options;
     options.method = method;
+    options.centre_shift.enabled = false;  // the known point is the surface point
     const DepthLookupProjector projector(options);
     const auto observation =
         projector.Project(det, DepthWithObject(det, static_cast<float>(p_camera.z()), 6.0f, false), view);
@@ -69,6 +70,20 @@ TEST(DepthLookup, KnownDepthAndPoseLandOnTheKnownWorldPoint) {
     // The covariance is the world-frame rotation of a positive definite camera-frame one.
     EXPECT_GT(observation->covariance.determinant(), 0.0);
   }
+}
+
+TEST(DepthLookup, CentreShiftMovesTheSurfacePointBackByHalfTheMetricWidth) {
+  // Level camera at the origin looking along +x; a chair box 100 px wide at 2 m is 100 * 2 / 525 m
+  // wide; a chair's footprint is square, so its centre is half that behind the surface.
+  const CameraView view = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.5}, 0.0));
+  const msg::Detection2D det = Box(319.5, 239.5, 100, 100);
+  const auto observation =
+      DepthLookupProjector(DepthLookupOptions{}).Project(det, DepthWithObject(det, 2.0f, 5.0f, false), view);
+  ASSERT_TRUE(observation.has_value());
+  EXPECT_NEAR(observation->position.x(), 2.0 + 0.5 * 100.0 * 2.0 / 525.0, 1e-9);
+  EXPECT_NEAR(observation->position.y(), 0.0, 1e-9);
+  // More uncertain along the ray than across it.
+  EXPECT_GT(observation->covariance(0, 0), observation->covariance(1, 1));
 }
 
 TEST(DepthLookup, RobustMedianSurvivesAHoleAndRejectsBackground) {
@@ -104,6 +119,7 @@ TEST(FloorRay, KnownPixelsHitTheHandComputedFloorPoints) {
   FloorRayOptions options;
   options.bottom_fraction = 1.0;  // rules off: test eq. 1-6 alone
   options.side_margin_px = 0.0;
+  options.centre_shift.enabled = false;
   const FloorRayProjector projector(options);
   // The principal point looks along the optical axis: 0.5 / tan(30 deg) ahead.
   const auto centre = projector.IntersectFloor({319.5, 239.5}, view.camera, view.T_world_camera());
@@ -176,7 +192,8 @@ TEST(BoxCloud, RenderedCubeGivesItsFrontFaceAsAnOrientedBox) {
   ASSERT_TRUE(observation.has_value());
   EXPECT_GT(cloud.points_world.size(), 50u);
   for (const auto& p : cloud.points_world) EXPECT_NEAR(p.x(), 2.8, 0.02);  // wall and floor rejected
-  EXPECT_NEAR(observation->position.x(), 2.8, 0.02);
+  // The front face is at 2.8; the centre shift (square footprint, 0.4 m wide) puts the centre at 3.0.
+  EXPECT_NEAR(observation->position.x(), 3.0, 0.03);
   EXPECT_NEAR(observation->position.y(), 0.0, 0.03);
   EXPECT_NEAR(observation->position.z(), 0.215, 0.03);     // floor clearance cuts the lowest 3 cm
   EXPECT_NEAR(std::abs(observation->yaw), M_PI / 2, 0.05);  // the face runs along world y

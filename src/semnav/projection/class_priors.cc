@@ -1,0 +1,37 @@
+#include "semnav/projection/class_priors.h"
+
+#include <algorithm>
+#include <map>
+
+namespace semnav::projection {
+
+Eigen::Vector3d DefaultClassSize(const std::string& class_name) {
+  static const std::map<std::string, Eigen::Vector3d> kSizes = {
+      {"chair", {0.5, 0.5, 0.9}},        {"couch", {1.8, 0.8, 0.8}},   {"tv", {0.6, 0.15, 0.4}},
+      {"dining table", {1.4, 0.8, 0.75}}, {"bed", {2.0, 1.5, 0.5}},      {"bottle", {0.08, 0.08, 0.25}},
+      {"cup", {0.09, 0.09, 0.1}},        {"keyboard", {0.45, 0.15, 0.03}}, {"laptop", {0.35, 0.25, 0.03}},
+      {"potted plant", {0.4, 0.4, 0.7}}, {"book", {0.2, 0.15, 0.04}},   {"person", {0.5, 0.4, 1.7}},
+      {"refrigerator", {0.7, 0.7, 1.8}}, {"toilet", {0.4, 0.7, 0.8}},   {"sink", {0.6, 0.5, 0.2}},
+      {"bench", {1.2, 0.4, 0.45}},       {"vase", {0.15, 0.15, 0.3}},   {"microwave", {0.5, 0.35, 0.3}},
+      {"oven", {0.6, 0.6, 0.9}},         {"clock", {0.3, 0.05, 0.3}},   {"mouse", {0.1, 0.06, 0.04}},
+  };
+  const auto it = kSizes.find(class_name);
+  return it != kSizes.end() ? it->second : Eigen::Vector3d(0.4, 0.4, 0.4);
+}
+
+void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position,
+                          double lateral_width, double visible_depth, const CentreShiftOptions& options) {
+  if (!options.enabled) return;
+  Eigen::Vector2d direction = (observation.position - camera_position).head<2>();
+  if (direction.norm() < 1e-6) return;
+  direction.normalize();
+  const Eigen::Vector3d prior = DefaultClassSize(observation.class_name);
+  const double aspect = std::min(prior.x(), prior.y()) / std::max(prior.x(), prior.y());
+  const double shift = std::clamp(0.5 * (lateral_width * aspect - visible_depth), 0.0, options.max_shift);
+  const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
+  observation.position += shift * d;
+  const double sigma = options.relative_sigma * shift;
+  observation.covariance += sigma * sigma * d * d.transpose();
+}
+
+}  // namespace semnav::projection
