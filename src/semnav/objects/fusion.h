@@ -52,6 +52,13 @@ struct SemnavFusionOptions {
   // centres nearer than merge_distance.
   double merge_chi2 = 5.99;
   double merge_distance = 0.15;  // m
+  // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
+  // centres closer than about half the smaller one's footprint, so hypotheses of different classes
+  // closer than cross_class_merge_fraction x the smaller class's typical footprint length
+  // (projection/class_priors.h) in 3D, and passing the 3D Mahalanobis test (chi-square 3 dof, 99 %),
+  // are one object; the merged one takes the class with the most sightings.
+  double cross_class_merge_fraction = 0.5;  // 0 disables
+  double cross_class_merge_chi2 = 11.34;
   // Minimum planar sigma of a hypothesis (numerical floor).
   double min_sigma = 0.01;  // m
   VisibilityOptions visibility;

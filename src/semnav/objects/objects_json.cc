@@ -45,7 +45,9 @@ std::string String(const json& j, const std::string& field) {
 
 MappedObject ParseObject(const json& j, const std::string& at) {
   if (!j.is_object()) throw FieldProblem{at, "expected an object"};
-  static const std::set<std::string> kKnown = {"id", "class", "position", "size", "yaw", "confidence", "observations"};
+  // "room" is the simulator's ground-truth annotation (the room number the object stands in).
+  static const std::set<std::string> kKnown = {"id",  "class",      "position",     "size",
+                                               "yaw", "confidence", "observations", "room"};
   for (const auto& [key, value] : j.items()) {
     if (!kKnown.contains(key)) throw FieldProblem{at + "." + key, "unknown key"};
   }
@@ -60,6 +62,7 @@ MappedObject ParseObject(const json& j, const std::string& at) {
     object.size = Vector3(j["size"], at + ".size");
     if ((object.size.array() < 0.0).any()) throw FieldProblem{at + ".size", "must be >= 0"};
   }
+  if (j.contains("room") && !j["room"].is_string()) throw FieldProblem{at + ".room", "expected a string"};
   if (j.contains("yaw")) object.yaw = Number(j["yaw"], at + ".yaw");
   if (j.contains("confidence")) {
     object.confidence = Number(j["confidence"], at + ".confidence");

@@ -107,6 +107,42 @@ cv::Mat Legend(const std::vector<MappedObject>& objects, int height) {
   return panel;
 }
 
+// The known part of the grid (plus the objects) with a 1 m margin: SLAM grids carry wide unknown
+// borders that would shrink the map in the picture.
+msg::OccupancyGrid CropToKnown(const msg::OccupancyGrid& grid, const std::vector<MappedObject>& objects) {
+  long x0 = grid.info.width, y0 = grid.info.height, x1 = -1, y1 = -1;
+  auto include = [&](long x, long y) {
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  };
+  for (std::uint32_t y = 0; y < grid.info.height; ++y) {
+    for (std::uint32_t x = 0; x < grid.info.width; ++x) {
+      if (grid.at(x, y) != msg::OccupancyGrid::kUnknown) include(x, y);
+    }
+  }
+  const Pose3 T_grid_map = grid.info.origin.inverse();
+  for (const auto& o : objects) {
+    const Eigen::Vector3d q = T_grid_map * Eigen::Vector3d(o.position.x(), o.position.y(), 0.0);
+    include(static_cast<long>(std::floor(q.x() / grid.info.resolution)),
+            static_cast<long>(std::floor(q.y() / grid.info.resolution)));
+  }
+  if (x1 < 0) return grid;
+  const long margin = static_cast<long>(std::ceil(1.0 / grid.info.resolution));
+  x0 = std::max(0L, x0 - margin), y0 = std::max(0L, y0 - margin);
+  x1 = std::min(static_cast<long>(grid.info.width) - 1, x1 + margin);
+  y1 = std::min(static_cast<long>(grid.info.height) - 1, y1 + margin);
+  msg::OccupancyGrid out = grid;
+  out.info.width = static_cast<std::uint32_t>(x1 - x0 + 1);
+  out.info.height = static_cast<std::uint32_t>(y1 - y0 + 1);
+  out.info.origin = grid.info.origin * Pose3::FromPose2(Pose2(x0 * grid.info.resolution, y0 * grid.info.resolution, 0.0));
+  out.data.resize(static_cast<std::size_t>(out.info.width) * out.info.height);
+  for (std::uint32_t y = 0; y < out.info.height; ++y) {
+    for (std::uint32_t x = 0; x < out.info.width; ++x) {
+      out.at(x, y) = grid.at(static_cast<std::uint32_t>(x + x0), static_cast<std::uint32_t>(y + y0));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string SemanticMapRenderOptions::Validate() const {
@@ -119,13 +155,20 @@ std::string SemanticMapRenderOptions::Validate() const {
 
 cv::Mat RenderSemanticMap(const msg::OccupancyGrid& input, const std::vector<MappedObject>& objects,
                           const SemanticMapRenderOptions& options) {
-  const msg::OccupancyGrid grid = input.info.width > 0 && input.info.height > 0 ? input : CanvasGridForObjects(objects);
+  const msg::OccupancyGrid grid =
+      input.info.width > 0 && input.info.height > 0 ? CropToKnown(input, objects) : CanvasGridForObjects(objects);
   const int longest = static_cast<int>(std::max(grid.info.width, grid.info.height));
   const int scale = std::max(1, options.target_size / std::max(longest, 1));
   cv::Mat map(static_cast<int>(grid.info.height) * scale, static_cast<int>(grid.info.width) * scale, CV_8UC3);
   DrawCells(map, grid, scale, options);
   const Canvas canvas{grid.info.origin.inverse(), scale / static_cast<double>(grid.info.resolution), map.rows};
-  for (const MappedObject& o : objects) DrawObject(map, canvas, o, options.min_footprint_px);
+  // Large footprints first, so a cup on a table stays visible on top of it.
+  std::vector<const MappedObject*> order;
+  for (const MappedObject& o : objects) order.push_back(&o);
+  std::stable_sort(order.begin(), order.end(), [](const MappedObject* a, const MappedObject* b) {
+    return a->size.x() * a->size.y() > b->size.x() * b->size.y();
+  });
+  for (const MappedObject* o : order) DrawObject(map, canvas, *o, options.min_footprint_px);
   DrawScaleBar(map, canvas.px_per_m);
   const cv::Mat legend = Legend(objects, map.rows);
   cv::Mat out(std::max(map.rows, legend.rows), map.cols + legend.cols, CV_8UC3, kFree);

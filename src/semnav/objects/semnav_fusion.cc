@@ -35,6 +35,7 @@ struct Hypothesis {
   double log_odds = 0.0;
   bool confirmed = false;
   std::vector<ExtentSample> extents;  // the first kMaxExtents box-cloud extents
+  std::map<std::string, int> class_votes;  // sightings per detected class (after cross-class merges)
 };
 
 constexpr std::size_t kMaxExtents = 64;
@@ -129,6 +130,7 @@ class SemnavFusion final : public FusionBackend {
     h.covariance += options_.process_sigma * options_.process_sigma * Eigen::Matrix3d::Identity();
     h.covariance.topLeftCorner<2, 2>() += options_.min_sigma * options_.min_sigma * Eigen::Matrix2d::Identity();
     ++h.observations;
+    ++h.class_votes[z.class_name];
     h.log_odds = std::min(h.log_odds + options_.log_odds_hit, options_.log_odds_max);
     AddExtent(h, z);
   }
@@ -140,6 +142,7 @@ class SemnavFusion final : public FusionBackend {
     h.mean = z.position;
     h.covariance = z.covariance;
     h.observations = 1;
+    h.class_votes[z.class_name] = 1;
     h.log_odds = options_.log_odds_hit;
     AddExtent(h, z);
     hypotheses_.push_back(std::move(h));
@@ -175,7 +178,13 @@ class SemnavFusion final : public FusionBackend {
   }
 
   bool ShouldMerge(const Hypothesis& a, const Hypothesis& b) const {
-    if (a.class_name != b.class_name) return false;
+    if (a.class_name != b.class_name) {
+      const Eigen::Vector3d d = a.mean - b.mean;
+      const double length_a = projection::DefaultClassSize(a.class_name).head<2>().maxCoeff();
+      const double length_b = projection::DefaultClassSize(b.class_name).head<2>().maxCoeff();
+      return d.norm() < options_.cross_class_merge_fraction * std::min(length_a, length_b) &&
+             d.dot((a.covariance + b.covariance).ldlt().solve(d)) < options_.cross_class_merge_chi2;
+    }
     const double distance = (a.mean - b.mean).head<2>().norm();
     if (distance < options_.merge_distance) return true;
     return distance < options_.max_association_distance &&
@@ -190,6 +199,10 @@ class SemnavFusion final : public FusionBackend {
     into.mean = covariance * (info_a * into.mean + info_b * from.mean);
     into.covariance = covariance;
     into.number = std::min(into.number, from.number);
+    for (const auto& [name, votes] : from.class_votes) into.class_votes[name] += votes;
+    into.class_name = std::max_element(into.class_votes.begin(), into.class_votes.end(), [](const auto& x, const auto& y) {
+                        return x.second < y.second;
+                      })->first;
     into.observations += from.observations;
     into.log_odds = std::max(into.log_odds, from.log_odds);
     into.confirmed = into.confirmed || from.confirmed;

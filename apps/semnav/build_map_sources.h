@@ -1,0 +1,39 @@
+#pragma once
+
+// Frame sources of `semnav build-map`: each walks a dataset's camera frames, gets their detections
+// and poses, feeds the MapBuilder, and builds the occupancy grid of the bundle.
+
+#include <string>
+
+#include "semnav/core/error.h"
+#include "semnav/messages/occupancy_grid.h"
+#include "semnav/objects/map_builder.h"
+
+namespace semnav::cli {
+
+struct BuildMapArgs {
+  std::string dataset;
+  std::string out;
+  std::string projection = "rgbd";
+  std::string detections = "sim";
+  std::string poses = "ground-truth";
+  std::string fusion = "semnav";
+  std::string camera;
+  double min_score = 0.0;
+  int threads = 0;
+};
+
+struct SourceResult {
+  msg::OccupancyGrid grid;
+};
+
+// Dispatches on the dataset type. Throws SemnavError on bad input.
+SourceResult RunSource(const BuildMapArgs& args, objects::MapBuilder& builder);
+
+template <typename T>
+T OrThrowValue(Result<T> r) {
+  if (!r.ok()) throw SemnavError(r.error());
+  return std::move(r).value();
+}
+
+}  // namespace semnav::cli
