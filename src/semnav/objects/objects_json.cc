@@ -62,7 +62,9 @@ MappedObject ParseObject(const json& j, const std::string& at) {
     object.size = Vector3(j["size"], at + ".size");
     if ((object.size.array() < 0.0).any()) throw FieldProblem{at + ".size", "must be >= 0"};
   }
-  if (j.contains("room") && !j["room"].is_string()) throw FieldProblem{at + ".room", "expected a string"};
+  if (j.contains("room") && !j["room"].is_string() && !j["room"].is_null()) {
+    throw FieldProblem{at + ".room", "expected a string or null"};
+  }
   if (j.contains("yaw")) object.yaw = Number(j["yaw"], at + ".yaw");
   if (j.contains("confidence")) {
     object.confidence = Number(j["confidence"], at + ".confidence");
