@@ -1,0 +1,114 @@
+#include "semnav/slam/scan_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+namespace semnav::slam {
+namespace {
+
+struct Segment {
+  Eigen::Vector2d a, b;
+};
+
+// A 8 x 6 m room with a box and a pillar; walls lie on cell centres of the 5 cm grid.
+std::vector<Segment> Room() {
+  const auto seg = [](double ax, double ay, double bx, double by) { return Segment{{ax, ay}, {bx, by}}; };
+  return {seg(-3.975, -2.975, 4.025, -2.975), seg(4.025, -2.975, 4.025, 3.025), seg(4.025, 3.025, -3.975, 3.025),
+          seg(-3.975, 3.025, -3.975, -2.975), seg(1.025, 0.525, 2.025, 0.525),  seg(2.025, 0.525, 2.025, 1.525),
+          seg(2.025, 1.525, 1.025, 1.525),    seg(1.025, 1.525, 1.025, 0.525),  seg(-2.025, -1.025, -1.525, -1.025),
+          seg(-1.525, -1.025, -1.525, -1.525)};
+}
+
+grid::OccupancyGrid RasterizedRoom() {
+  grid::OccupancyGridOptions options;
+  grid::OccupancyGrid grid(options, Eigen::Vector2d(-5.0, -4.0), 200, 160);
+  for (const Segment& s : Room()) {
+    const int n = static_cast<int>((s.b - s.a).norm() / 0.005) + 1;
+    for (int i = 0; i <= n; ++i) grid.SetLogOdds(grid.WorldToCell(s.a + (s.b - s.a) * (double(i) / n)), 3.0f);
+  }
+  return grid;
+}
+
+// Exact ray casting against the segments: beam endpoints in the laser frame.
+std::vector<Eigen::Vector2d> SimulateScan(const Pose2& T_map_laser, int beams) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < beams; ++i) {
+    const double angle = -kPi / 2 + kPi * i / (beams - 1);
+    const Eigen::Vector2d o = T_map_laser.translation();
+    const Eigen::Vector2d d(std::cos(T_map_laser.theta() + angle), std::sin(T_map_laser.theta() + angle));
+    double best = 1e9;
+    for (const Segment& s : Room()) {
+      const Eigen::Vector2d e = s.b - s.a;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (std::abs(den) < 1e-12) continue;
+      const Eigen::Vector2d w = s.a - o;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / den;
+      const double u = (w.x() * d.y() - w.y() * d.x()) / den;
+      if (t > 0 && u >= 0 && u <= 1) best = std::min(best, t);
+    }
+    if (best < 1e8) points.push_back(Eigen::Vector2d(std::cos(angle), std::sin(angle)) * best);
+  }
+  return points;
+}
+
+TEST(ScanMatcher, RefinementRecoversAKnownOffset) {
+  const grid::OccupancyGrid grid = RasterizedRoom();
+  const LikelihoodField field = LikelihoodField::FromOccupancyGrid(grid, {});
+  const Pose2 truth(0.3, -0.4, 0.5);
+  const auto points = SimulateScan(truth, 361);
+  const Pose2 start = truth * Pose2(0.04, -0.03, DegToRad(2.0));
+  const ScanMatchResult r = RefineScanMatch(field, points, start, std::nullopt, RefineOptions{});
+  EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.01) << r.pose;
+  EXPECT_LT(std::abs(RadToDeg(WrapAngle(r.pose.theta() - truth.theta()))), 0.2) << r.pose;
+  EXPECT_GT(r.score, 0.8);
+  EXPECT_GT(r.covariance(0, 0), 0.0);
+  EXPECT_LT(r.covariance(0, 0), 1e-3);
+}
+
+TEST(ScanMatcher, BranchAndBoundThenRefinementRecoversALargeOffset) {
+  const grid::OccupancyGrid grid = RasterizedRoom();
+  const LikelihoodField field = LikelihoodField::FromOccupancyGrid(grid, {});
+  const FieldPyramid pyramid(field, 6);
+  const Pose2 truth(-0.5, 0.8, -2.0);
+  const auto points = SimulateScan(truth, 180);
+  const Pose2 start = truth * Pose2(0.45, 0.3, DegToRad(10.0));
+  CorrelativeSearchOptions options;
+  options.linear_window = 0.8;
+  options.angular_window = DegToRad(15.0);
+  const auto coarse = CorrelativeScanMatch(pyramid, points, start, options);
+  ASSERT_TRUE(coarse.has_value());
+  EXPECT_LT((coarse->pose.translation() - truth.translation()).norm(), 0.08) << coarse->pose;
+  const ScanMatchResult r = RefineScanMatch(field, points, coarse->pose, std::nullopt, RefineOptions{});
+  EXPECT_LT((r.pose.translation() - truth.translation()).norm(), 0.01) << r.pose;
+  EXPECT_LT(std::abs(RadToDeg(WrapAngle(r.pose.theta() - truth.theta()))), 0.2) << r.pose;
+}
+
+TEST(ScanMatcher, BranchAndBoundFindsTheSameBestAsExhaustiveSearch) {
+  const grid::OccupancyGrid grid = RasterizedRoom();
+  const LikelihoodField field = LikelihoodField::FromOccupancyGrid(grid, {});
+  const FieldPyramid pyramid(field, 5);
+  const FieldPyramid flat(field, 1);  // one level: branch and bound degenerates to exhaustive search
+  const auto points = SimulateScan(Pose2(1.0, -1.0, 2.5), 90);
+  CorrelativeSearchOptions options;
+  options.linear_window = 0.3;
+  options.angular_window = 0.1;
+  options.min_score = 0.1;
+  const auto a = CorrelativeScanMatch(pyramid, points, Pose2(1.1, -0.95, 2.45), options);
+  const auto b = CorrelativeScanMatch(flat, points, Pose2(1.1, -0.95, 2.45), options);
+  ASSERT_TRUE(a && b);
+  EXPECT_DOUBLE_EQ(a->score, b->score);
+  EXPECT_TRUE(a->pose.isApprox(b->pose, 1e-9));
+}
+
+TEST(ScanMatcher, NoMatchBelowTheMinimumScore) {
+  const grid::OccupancyGrid grid = RasterizedRoom();
+  const LikelihoodField field = LikelihoodField::FromOccupancyGrid(grid, {});
+  const FieldPyramid pyramid(field, 4);
+  const std::vector<Eigen::Vector2d> far_points = {{50.0, 0.0}, {0.0, 60.0}};
+  EXPECT_FALSE(CorrelativeScanMatch(pyramid, far_points, Pose2(), CorrelativeSearchOptions{}).has_value());
+}
+
+}  // namespace
+}  // namespace semnav::slam
