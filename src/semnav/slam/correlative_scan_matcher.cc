@@ -67,8 +67,10 @@ std::optional<ScanMatchResult> CorrelativeScanMatch(const FieldPyramid& pyramid,
   double max_range = res;
   for (const Eigen::Vector2d& p : points) max_range = std::max(max_range, p.norm());
   // Hess et al. eq. 7: the angle step that moves the farthest point by one cell.
-  const double step = std::min(options.max_angular_step,
-                               std::acos(std::clamp(1.0 - res * res / (2.0 * max_range * max_range), -1.0, 1.0)));
+  const double step =
+      options.angular_step > 0.0
+          ? options.angular_step
+          : std::min(0.02, std::acos(std::clamp(1.0 - res * res / (2.0 * max_range * max_range), -1.0, 1.0)));
   const int n_angles = static_cast<int>(std::ceil(options.angular_window / step));
   const int window = static_cast<int>(std::ceil(options.linear_window / res));
   std::vector<std::vector<Eigen::Vector2i>> cells;

@@ -74,9 +74,9 @@ class FieldPyramid {
 struct CorrelativeSearchOptions {
   double linear_window = 1.0;        // +- m around the centre pose
   double angular_window = 0.35;      // +- rad
-  // Angular step: the angle that moves the farthest point by about one cell (Hess et al. eq. 7),
-  // but no larger than this.
-  double max_angular_step = 0.02;    // rad
+  // Angular step (rad); 0: the angle that moves the farthest point by about one cell (Hess et al.
+  // eq. 7), capped at 0.02 rad.
+  double angular_step = 0.0;
   double min_score = 0.55;           // minimum mean field value of an accepted match
 };
 

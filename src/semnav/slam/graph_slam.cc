@@ -1,0 +1,182 @@
+#include "semnav/slam/graph_slam.h"
+
+#include <cmath>
+
+#include "semnav/slam/internal/graph_slam_impl.h"
+#include "semnav/slam/scan_points.h"
+
+namespace semnav::slam {
+
+Status GraphSlamOptions::Validate() const {
+  const auto positive = [](double v, const char* name) -> Status {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      return MakeError(ErrorCode::kInvalidArgument, "must be > 0, got " + std::to_string(v)).WithField(name);
+    }
+    return Status::Ok();
+  };
+  for (const auto& [v, name] :
+       {std::pair{resolution, "resolution"}, std::pair{max_range, "max_range"}, std::pair{field.sigma, "sigma"},
+        std::pair{field.max_distance, "field_max_distance"}, std::pair{node_min_distance, "node_min_distance"},
+        std::pair{node_min_angle, "node_min_angle"}, std::pair{loop_max_distance, "loop_max_distance"},
+        std::pair{loop_base_linear_window, "loop_base_linear_window"},
+        std::pair{loop_base_angular_window, "loop_base_angular_window"},
+        std::pair{intra_translation_weight, "intra_translation_weight"},
+        std::pair{loop_translation_weight, "loop_translation_weight"}}) {
+    if (Status s = positive(v, name); !s.ok()) return s;
+  }
+  if (scans_per_submap < 2) return MakeError(ErrorCode::kInvalidArgument, "must be >= 2").WithField("scans_per_submap");
+  if (pyramid_levels < 1 || pyramid_levels > 12) {
+    return MakeError(ErrorCode::kInvalidArgument, "must be in [1, 12]").WithField("pyramid_levels");
+  }
+  if (loop_closure_every_n_nodes < 1) {
+    return MakeError(ErrorCode::kInvalidArgument, "must be >= 1").WithField("loop_closure_every_n_nodes");
+  }
+  return map.Validate();
+}
+
+GraphSlam::Impl::Impl(const GraphSlamOptions& o) : options(o) {
+  submap_options.grid = o.map;
+  submap_options.grid.resolution = o.resolution;
+  submap_options.insertion = o.insertion;
+  submap_options.insertion.max_hit_range = o.max_range;
+  submap_options.field = o.field;
+}
+
+GraphSlam::GraphSlam(const GraphSlamOptions& options) {
+  options.Validate().ThrowIfError();
+  impl_ = std::make_unique<Impl>(options);
+}
+
+GraphSlam::~GraphSlam() = default;
+
+Pose2 GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                                     GraphSlamStats* stats) {
+  const internal::Submap& target = *submaps[static_cast<std::size_t>(active.front())].submap;
+  ScanMatchResult best = RefineScanMatch(target.field(), points, predicted, predicted, options.front_end);
+  if (best.score >= options.rescue_score) return best.pose;
+  // Poor fit (fast turn, odometry slip): exhaustive search over a small window at the field's cell
+  // and an angle step of ~0.5 deg, then refine from the best candidate.
+  ++stats->rescues;
+  const double res = target.field().resolution();
+  const int n_lin = static_cast<int>(std::ceil(options.rescue_linear_window / res));
+  const double angle_step = DegToRad(0.5);
+  const int n_ang = static_cast<int>(std::ceil(options.rescue_angular_window / angle_step));
+  const std::vector<Eigen::Vector2d> sparse = ThinPoints(points, options.loop_point_spacing);
+  Pose2 seed = predicted;
+  double seed_score = -1.0;
+  for (int a = -n_ang; a <= n_ang; ++a) {
+    for (int ix = -n_lin; ix <= n_lin; ++ix) {
+      for (int iy = -n_lin; iy <= n_lin; ++iy) {
+        const Pose2 candidate(predicted.x() + ix * res, predicted.y() + iy * res, predicted.theta() + a * angle_step);
+        const double s = ScoreScan(target.field(), sparse, candidate);
+        if (s > seed_score) {
+          seed_score = s;
+          seed = candidate;
+        }
+      }
+    }
+  }
+  const ScanMatchResult rescued = RefineScanMatch(target.field(), points, seed, predicted, options.front_end);
+  return rescued.score > best.score ? rescued.pose : best.pose;
+}
+
+void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const Pose2& local, GraphSlamStats* stats) {
+  const int node_index = static_cast<int>(nodes.size());
+  Pose2 global = local;
+  if (!nodes.empty()) {
+    const Node& prev = nodes.back();
+    global = NodeGlobal(node_index - 1) * prev.local.between(local);
+  }
+  Node node;
+  node.vertex = graph.AddVertex(global);
+  node.local = local;
+  node.path_length = path_length;
+  node.scan = scan;
+  Eigen::Matrix3d intra = Eigen::Vector3d(options.intra_translation_weight, options.intra_translation_weight,
+                                          options.intra_rotation_weight)
+                              .asDiagonal();
+  if (!nodes.empty()) {
+    graph.AddEdge({nodes.back().vertex, node.vertex, nodes.back().local.between(local), intra, 0.0});
+  }
+  nodes.push_back(std::move(node));
+  ++stats->nodes;
+  // Start a new submap every scans_per_submap nodes (the first one at the first node).
+  if (active.empty() || submaps[static_cast<std::size_t>(active.back())].submap->num_scans() >= options.scans_per_submap) {
+    SubmapEntry entry;
+    entry.submap = std::make_unique<internal::Submap>(local, submap_options);
+    entry.vertex = graph.AddVertex(global);
+    entry.path_length = path_length;
+    entry.first_node = node_index;
+    submaps.push_back(std::move(entry));
+    active.push_back(static_cast<int>(submaps.size()) - 1);
+    ++stats->submaps;
+  }
+  for (int s : active) {
+    SubmapEntry& entry = submaps[static_cast<std::size_t>(s)];
+    entry.submap->Insert(scan, local);
+    graph.AddEdge({entry.vertex, nodes.back().vertex, entry.submap->anchor().between(local), intra, 0.0});
+  }
+  if (submaps[static_cast<std::size_t>(active.front())].submap->num_scans() >= 2 * options.scans_per_submap) {
+    submaps[static_cast<std::size_t>(active.front())].submap->Finish();
+    active.pop_front();
+  }
+}
+
+void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
+  Impl& m = *impl_;
+  const std::vector<Eigen::Vector2d> points = ScanPoints(scan, m.options.max_range);
+  Impl::ScanRecord record;
+  if (m.nodes.empty()) {
+    record.local = odometry;
+    m.AddNode(scan, odometry, &stats_);
+  } else {
+    const Pose2 predicted = m.last_local * m.last_odometry.between(odometry);
+    record.local = points.size() >= 10 ? m.MatchFrontEnd(points, predicted, &stats_) : predicted;
+    m.path_length += (record.local.translation() - m.last_local.translation()).norm();
+    const Pose2 since_node = m.nodes.back().local.between(record.local);
+    if (since_node.translation().norm() >= m.options.node_min_distance ||
+        std::abs(since_node.theta()) >= m.options.node_min_angle) {
+      m.AddNode(scan, record.local, &stats_);
+      const int node = static_cast<int>(m.nodes.size()) - 1;
+      if (node % m.options.loop_closure_every_n_nodes == 0) m.SearchLoopClosures(node, points, &stats_);
+      if (++m.nodes_since_optimization >= m.options.optimize_every_n_nodes && m.closures_since_optimization > 0) {
+        m.Optimize(m.options.optimize_iterations, &stats_);
+      }
+    }
+  }
+  record.node = static_cast<int>(m.nodes.size()) - 1;
+  m.scans.push_back(record);
+  m.last_local = record.local;
+  m.last_odometry = odometry;
+  ++stats_.scans;
+}
+
+void GraphSlam::Finish() {
+  if (impl_->closures_since_optimization > 0 || stats_.optimizations == 0) {
+    impl_->Optimize(impl_->options.final_optimize_iterations, &stats_);
+  }
+}
+
+std::vector<Pose2> GraphSlam::Trajectory() const {
+  const Impl& m = *impl_;
+  std::vector<Pose2> poses;
+  poses.reserve(m.scans.size());
+  for (const Impl::ScanRecord& r : m.scans) {
+    const Impl::Node& node = m.nodes[static_cast<std::size_t>(r.node)];
+    poses.push_back(m.graph.pose(node.vertex) * node.local.between(r.local));
+  }
+  return poses;
+}
+
+grid::OccupancyGrid GraphSlam::BuildMap() const {
+  const Impl& m = *impl_;
+  grid::OccupancyGridOptions map_options = m.options.map;
+  map_options.resolution = m.options.resolution;
+  grid::OccupancyGrid map(map_options);
+  grid::ScanInsertionOptions insertion = m.options.insertion;
+  insertion.max_hit_range = m.options.max_range;
+  for (const Impl::Node& node : m.nodes) grid::InsertScan(node.scan, m.graph.pose(node.vertex), insertion, &map);
+  return map;
+}
+
+}  // namespace semnav::slam

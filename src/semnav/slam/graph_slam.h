@@ -1,0 +1,110 @@
+#pragma once
+
+// Graph SLAM with submaps and scan-matching loop closures: semnav's default SLAM mode, which goes
+// beyond GMapping by closing loops explicitly (Hess et al. 2016 "Real-time loop closure in 2D LIDAR
+// SLAM"; Grisetti et al. 2010 "A tutorial on graph-based SLAM").
+//
+//  * Front end: every scan is matched (Gauss-Newton on the likelihood field, with a prior towards
+//    the odometry prediction; a small correlative search rescues poor matches) against the older of
+//    two active submaps, in a drifting "local" frame. Scans that moved far enough since the last
+//    node become nodes and are inserted into both active submaps; a submap is finished after
+//    2 * scans_per_submap nodes.
+//  * Back end: a pose graph of submap anchors and nodes. Edges: node -> next node and submap ->
+//    node from the front end; loop closures from branch-and-bound matching of a node against every
+//    finished submap near it (window growing with the distance travelled since the last closure),
+//    with a Huber kernel. Solved by sparse Gauss-Newton (pose_graph.h) every few nodes.
+//  * Output: a pose for every scan (its front-end pose carried by its node's correction) and an
+//    occupancy grid ray-cast from the node scans at their optimised poses.
+
+#include <memory>
+#include <vector>
+
+#include "semnav/core/error.h"
+#include "semnav/core/pose2.h"
+#include "semnav/grid/occupancy_grid.h"
+#include "semnav/grid/scan_insertion.h"
+#include "semnav/messages/laser_scan.h"
+#include "semnav/slam/likelihood_field.h"
+#include "semnav/slam/pose_graph.h"
+#include "semnav/slam/scan_matcher.h"
+
+namespace semnav::slam {
+
+struct GraphSlamOptions {
+  double resolution = 0.05;        // m, submaps and the output map
+  double max_range = 30.0;         // m: returns beyond are not used (noisy at grazing angles)
+  LikelihoodFieldOptions field;    // sigma / cut-off of the matching fields
+  // Front end.
+  RefineOptions front_end;             // Gauss-Newton; prior weights towards the odometry prediction
+  double rescue_score = 0.5;           // below this mean field value the front end also runs a search
+  double rescue_linear_window = 0.15;  // m
+  double rescue_angular_window = 0.10; // rad
+  // A scan becomes a node when it moved this far from the previous node (either threshold).
+  double node_min_distance = 0.15;  // m
+  double node_min_angle = 0.10;     // rad
+  int scans_per_submap = 35;        // nodes between submap starts; each submap holds twice as many
+  // Pose graph.
+  double intra_translation_weight = 1e4;  // information of front-end edges (1 / m^2)
+  double intra_rotation_weight = 1e4;     // (1 / rad^2)
+  double loop_translation_weight = 1e4;
+  double loop_rotation_weight = 1e4;
+  double loop_huber_delta = 3.0;      // Mahalanobis norm where the Huber kernel turns linear
+  int optimize_every_n_nodes = 60;
+  int optimize_iterations = 5;
+  int final_optimize_iterations = 20;
+  // Loop closure.
+  int loop_closure_every_n_nodes = 3;  // a node is searched against old submaps every n nodes
+  double loop_max_distance = 12.0;     // m between the node and a submap's anchor
+  double loop_min_score = 0.6;         // mean field value at the best discrete pose
+  double loop_refined_min_score = 0.6; // after Gauss-Newton refinement
+  double loop_base_linear_window = 0.6;    // m
+  double loop_linear_window_per_m = 0.04;  // growth with the distance travelled since the last closure
+  double loop_max_linear_window = 8.0;     // m
+  double loop_base_angular_window = 0.12;  // rad
+  double loop_angular_window_per_m = 0.004;
+  double loop_max_angular_window = 0.6;    // rad
+  double loop_point_spacing = 0.1;         // m: points are thinned to this for the search
+  int pyramid_levels = 7;
+  std::size_t pyramid_cache_bytes = std::size_t{48} << 20;
+  // Output map.
+  grid::OccupancyGridOptions map;
+  grid::ScanInsertionOptions insertion;
+
+  Status Validate() const;
+};
+
+struct GraphSlamStats {
+  int scans = 0;
+  int nodes = 0;
+  int submaps = 0;
+  int loop_closures = 0;
+  int loop_searches = 0;
+  int rescues = 0;
+  int optimizations = 0;
+};
+
+class GraphSlam {
+ public:
+  explicit GraphSlam(const GraphSlamOptions& options);
+  ~GraphSlam();
+  GraphSlam(const GraphSlam&) = delete;
+  GraphSlam& operator=(const GraphSlam&) = delete;
+
+  // Processes one scan with its raw odometry pose T_odom_base_link (laser at the robot centre).
+  void AddScan(const msg::LaserScan& scan, const Pose2& odometry);
+  // Runs the final optimisation; call once after the last scan.
+  void Finish();
+
+  // T_map_base_link of every scan added, in order.
+  std::vector<Pose2> Trajectory() const;
+  // Occupancy grid from the node scans at their optimised poses.
+  grid::OccupancyGrid BuildMap() const;
+  const GraphSlamStats& stats() const { return stats_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  GraphSlamStats stats_;
+};
+
+}  // namespace semnav::slam

@@ -1,0 +1,85 @@
+// Loop closure search and pose graph optimisation of GraphSlam (graph_slam.h).
+
+#include <algorithm>
+#include <cmath>
+
+#include "semnav/slam/internal/graph_slam_impl.h"
+#include "semnav/slam/scan_points.h"
+
+namespace semnav::slam {
+
+void GraphSlam::Impl::SearchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, GraphSlamStats* stats) {
+  if (points.size() < 20) return;
+  const std::vector<Eigen::Vector2d> sparse = ThinPoints(points, options.loop_point_spacing);
+  const Pose2 node_global = NodeGlobal(node);
+  bool closed = false;
+  for (std::size_t s = 0; s < submaps.size(); ++s) {
+    SubmapEntry& entry = submaps[s];
+    if (!entry.submap->finished() || entry.submap->field().empty()) continue;
+    const Pose2& submap_global = graph.pose(entry.vertex);
+    if ((submap_global.translation() - node_global.translation()).norm() > options.loop_max_distance) continue;
+    // The pose uncertainty relative to this submap grows with the path travelled since the robot was
+    // last tied to the map (the submap itself, or the last loop closure).
+    const double travelled =
+        std::max(0.0, std::min(path_length - entry.path_length, path_length - last_closure_path_length));
+    CorrelativeSearchOptions search;
+    search.linear_window = std::min(options.loop_max_linear_window,
+                                    options.loop_base_linear_window + options.loop_linear_window_per_m * travelled);
+    search.angular_window = std::min(options.loop_max_angular_window,
+                                     options.loop_base_angular_window + options.loop_angular_window_per_m * travelled);
+    // Hess et al. eq. 7 with the range capped at 10 m: finer steps cost time and gain nothing after
+    // the Gauss-Newton refinement.
+    search.angular_step = std::acos(1.0 - options.resolution * options.resolution / (2.0 * 10.0 * 10.0));
+    search.min_score = options.loop_min_score;
+    // The node's pose in the submap's (local-frame) coordinates, from the current global estimate.
+    const Pose2 center = entry.submap->anchor() * submap_global.between(node_global);
+    entry.last_used = ++use_clock;
+    ++stats->loop_searches;
+    const auto match = CorrelativeScanMatch(entry.submap->Pyramid(options.pyramid_levels), sparse, center, search);
+    if (!match) continue;
+    RefineOptions refine = options.front_end;
+    const ScanMatchResult refined = RefineScanMatch(entry.submap->field(), points, match->pose, std::nullopt, refine);
+    if (refined.score < options.loop_refined_min_score) continue;
+    const Eigen::Matrix3d info =
+        Eigen::Vector3d(options.loop_translation_weight, options.loop_translation_weight, options.loop_rotation_weight)
+            .asDiagonal();
+    graph.AddEdge({entry.vertex, nodes[static_cast<std::size_t>(node)].vertex,
+                   entry.submap->anchor().between(refined.pose), info, options.loop_huber_delta});
+    ++stats->loop_closures;
+    ++closures_since_optimization;
+    closed = true;
+  }
+  if (closed) last_closure_path_length = path_length;
+  TrimPyramidCache();
+}
+
+void GraphSlam::Impl::TrimPyramidCache() {
+  std::size_t total = 0;
+  std::vector<std::size_t> cached;
+  for (std::size_t s = 0; s < submaps.size(); ++s) {
+    if (submaps[s].submap->has_pyramid()) {
+      total += submaps[s].submap->MemoryBytes();
+      cached.push_back(s);
+    }
+  }
+  if (total <= options.pyramid_cache_bytes) return;
+  std::sort(cached.begin(), cached.end(),
+            [this](std::size_t a, std::size_t b) { return submaps[a].last_used < submaps[b].last_used; });
+  for (std::size_t s : cached) {
+    if (total <= options.pyramid_cache_bytes * 3 / 4) break;
+    const std::size_t before = submaps[s].submap->MemoryBytes();
+    submaps[s].submap->DropPyramid();
+    total -= before - submaps[s].submap->MemoryBytes();
+  }
+}
+
+void GraphSlam::Impl::Optimize(int iterations, GraphSlamStats* stats) {
+  PoseGraphOptimizeOptions o;
+  o.max_iterations = iterations;
+  graph.Optimize(o);
+  nodes_since_optimization = 0;
+  closures_since_optimization = 0;
+  ++stats->optimizations;
+}
+
+}  // namespace semnav::slam
