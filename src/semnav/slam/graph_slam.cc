@@ -155,6 +155,8 @@ void GraphSlam::Finish() {
   if (impl_->closures_since_optimization > 0 || stats_.optimizations == 0) {
     impl_->Optimize(impl_->options.final_optimize_iterations, &stats_);
   }
+  stats_.submap_bytes = 0;
+  for (const auto& entry : impl_->submaps) stats_.submap_bytes += entry.submap->MemoryBytes();
 }
 
 std::vector<Pose2> GraphSlam::Trajectory() const {

@@ -49,12 +49,17 @@ struct GraphSlamOptions {
   double loop_translation_weight = 1e4;
   double loop_rotation_weight = 1e4;
   double loop_huber_delta = 3.0;      // Mahalanobis norm where the Huber kernel turns linear
-  int optimize_every_n_nodes = 60;
-  int optimize_iterations = 5;
+  int optimize_every_n_nodes = 100;
+  int optimize_iterations = 3;
   int final_optimize_iterations = 20;
   // Loop closure.
-  int loop_closure_every_n_nodes = 3;  // a node is searched against old submaps every n nodes
+  int loop_closure_every_n_nodes = 5;  // a node is searched against old submaps every n nodes
   double loop_max_distance = 12.0;     // m between the node and a submap's anchor
+  // After a closure to a submap, that submap is not searched again for this many nodes: the new
+  // constraint would mostly repeat the information of the last one.
+  int loop_submap_cooldown_nodes = 10;
+  int loop_max_closures_per_node = 3;
+  int loop_max_searches_per_node = 6;   // the nearest candidate submaps only
   double loop_min_score = 0.6;         // mean field value at the best discrete pose
   double loop_refined_min_score = 0.6; // after Gauss-Newton refinement
   double loop_base_linear_window = 0.6;    // m
@@ -64,8 +69,8 @@ struct GraphSlamOptions {
   double loop_angular_window_per_m = 0.004;
   double loop_max_angular_window = 0.6;    // rad
   double loop_point_spacing = 0.1;         // m: points are thinned to this for the search
-  int pyramid_levels = 7;
-  std::size_t pyramid_cache_bytes = std::size_t{48} << 20;
+  int pyramid_levels = 5;
+  std::size_t pyramid_cache_bytes = std::size_t{24} << 20;
   // Output map.
   grid::OccupancyGridOptions map;
   grid::ScanInsertionOptions insertion;
@@ -81,6 +86,7 @@ struct GraphSlamStats {
   int loop_searches = 0;
   int rescues = 0;
   int optimizations = 0;
+  std::size_t submap_bytes = 0;  // fields, pyramids and active grids at the end
 };
 
 class GraphSlam {

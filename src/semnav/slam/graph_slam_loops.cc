@@ -12,12 +12,24 @@ void GraphSlam::Impl::SearchLoopClosures(int node, const std::vector<Eigen::Vect
   if (points.size() < 20) return;
   const std::vector<Eigen::Vector2d> sparse = ThinPoints(points, options.loop_point_spacing);
   const Pose2 node_global = NodeGlobal(node);
-  bool closed = false;
+  // Candidate submaps, nearest first.
+  std::vector<std::pair<double, std::size_t>> candidates;
   for (std::size_t s = 0; s < submaps.size(); ++s) {
-    SubmapEntry& entry = submaps[s];
+    const SubmapEntry& entry = submaps[s];
     if (!entry.submap->finished() || entry.submap->field().empty()) continue;
+    if (node - entry.last_closure_node < options.loop_submap_cooldown_nodes) continue;
+    const double d = (graph.pose(entry.vertex).translation() - node_global.translation()).norm();
+    if (d <= options.loop_max_distance) candidates.emplace_back(d, s);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  if (static_cast<int>(candidates.size()) > options.loop_max_searches_per_node) {
+    candidates.resize(static_cast<std::size_t>(options.loop_max_searches_per_node));
+  }
+  int closures = 0;
+  for (const auto& [distance, s] : candidates) {
+    if (closures >= options.loop_max_closures_per_node) break;
+    SubmapEntry& entry = submaps[s];
     const Pose2& submap_global = graph.pose(entry.vertex);
-    if ((submap_global.translation() - node_global.translation()).norm() > options.loop_max_distance) continue;
     // The pose uncertainty relative to this submap grows with the path travelled since the robot was
     // last tied to the map (the submap itself, or the last loop closure).
     const double travelled =
@@ -47,9 +59,10 @@ void GraphSlam::Impl::SearchLoopClosures(int node, const std::vector<Eigen::Vect
                    entry.submap->anchor().between(refined.pose), info, options.loop_huber_delta});
     ++stats->loop_closures;
     ++closures_since_optimization;
-    closed = true;
+    ++closures;
+    entry.last_closure_node = node;
   }
-  if (closed) last_closure_path_length = path_length;
+  if (closures > 0) last_closure_path_length = path_length;
   TrimPyramidCache();
 }
 

@@ -103,21 +103,27 @@ FieldPyramid::FieldPyramid(const LikelihoodField& field, int levels) : field_(&f
     l.pad = (1 << h) - 1;
     l.width = field.width() + l.pad;
     l.height = field.height() + l.pad;
-    l.values.assign(static_cast<std::size_t>(l.width) * l.height, 0);
-    // M_h(x, y) = max of M_{h-1} at (x, y), (x + half, y), (x, y + half), (x + half, y + half).
-    const auto prev_at = [&prev](int x, int y) -> std::uint8_t {
-      const int u = x + prev.pad;
-      const int v = y + prev.pad;
-      if (u < 0 || v < 0 || u >= prev.width || v >= prev.height) return 0;
-      return prev.values[static_cast<std::size_t>(v) * prev.width + u];
-    };
-    for (int v = 0; v < l.height; ++v) {
-      const int y = v - l.pad;
+    // M_h(x, y) = max over M_{h-1} at x, x + half and y, y + half (separable: x pass, then y pass).
+    // Level h cell (u, v) is base cell (u - pad_h, v - pad_h); in level h-1 that is index
+    // (u - pad_h + pad_{h-1}) = u - half, so the two taps are u - half and u.
+    std::vector<std::uint8_t> tmp(static_cast<std::size_t>(l.width) * prev.height, 0);
+    for (int v = 0; v < prev.height; ++v) {
+      const std::uint8_t* src = prev.values.data() + static_cast<std::size_t>(v) * prev.width;
+      std::uint8_t* dst = tmp.data() + static_cast<std::size_t>(v) * l.width;
       for (int u = 0; u < l.width; ++u) {
-        const int x = u - l.pad;
-        l.values[static_cast<std::size_t>(v) * l.width + u] = std::max(
-            std::max(prev_at(x, y), prev_at(x + half, y)), std::max(prev_at(x, y + half), prev_at(x + half, y + half)));
+        const int a = u - half;
+        const std::uint8_t va = (a >= 0 && a < prev.width) ? src[a] : 0;
+        const std::uint8_t vb = u < prev.width ? src[u] : 0;
+        dst[u] = std::max(va, vb);
       }
+    }
+    l.values.assign(static_cast<std::size_t>(l.width) * l.height, 0);
+    for (int v = 0; v < l.height; ++v) {
+      const int a = v - half;
+      const std::uint8_t* ra = (a >= 0 && a < prev.height) ? tmp.data() + static_cast<std::size_t>(a) * l.width : nullptr;
+      const std::uint8_t* rb = v < prev.height ? tmp.data() + static_cast<std::size_t>(v) * l.width : nullptr;
+      std::uint8_t* dst = l.values.data() + static_cast<std::size_t>(v) * l.width;
+      for (int u = 0; u < l.width; ++u) dst[u] = std::max(ra ? ra[u] : std::uint8_t{0}, rb ? rb[u] : std::uint8_t{0});
     }
   }
 }

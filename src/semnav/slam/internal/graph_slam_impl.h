@@ -28,6 +28,7 @@ struct GraphSlam::Impl {
     double path_length = 0;    // at the anchor
     int first_node = 0;
     std::uint64_t last_used = 0;
+    int last_closure_node = -1000000;
   };
   struct ScanRecord {
     int node = -1;  // reference node (the last node at or before the scan)

@@ -1,0 +1,88 @@
+#pragma once
+
+// Rao-Blackwellized particle filter SLAM with GMapping's improved proposal (Grisetti, Stachniss,
+// Burgard 2007, "Improved techniques for grid mapping with Rao-Blackwellized particle filters";
+// seed 000 §2.3 eq. 6-7):
+//  * each particle i carries a trajectory and its own occupancy map m^(i) (eq. 6 factorisation);
+//  * proposal (eq. 7): sample around the mode of p(z_t | m^(i), x_t) p(x_t | x^(i)_{t-1}, u_{t-1}),
+//    found by scan matching from the motion-model prediction; the Gaussian (mean mu, covariance
+//    Sigma) is fitted from K poses evaluated around the mode (Grisetti 2007 eq. 12-14 / 15-16);
+//  * weight update w^(i) *= eta^(i) = sum_k p(z_t | m, x_k) p(x_k | x_{t-1}, u) (eq. 18);
+//  * resampling only when N_eff = 1 / sum w^2 drops below a threshold (eq. 19);
+//  * updates only after the robot moved linear_update metres or turned angular_update radians;
+//  * deterministic for a given seed.
+// Maps are frugal: a particle's map is a table of 32 x 32 cell tiles held by shared pointers;
+// resampling copies only the table, and a tile is copied the first time a particle writes to it
+// while another particle still shares it (copy-on-write).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "semnav/core/error.h"
+#include "semnav/core/pose2.h"
+#include "semnav/grid/occupancy_grid.h"
+#include "semnav/grid/scan_insertion.h"
+#include "semnav/messages/laser_scan.h"
+#include "semnav/slam/motion_model.h"
+
+namespace semnav::slam {
+
+struct RbpfOptions {
+  int particles = 30;
+  double resolution = 0.05;          // m
+  double max_range = 30.0;           // m, returns beyond are ignored
+  double linear_update = 0.5;        // m travelled between filter updates
+  double angular_update = 0.25;      // rad turned between filter updates
+  double resample_threshold = 0.5;   // resample when N_eff < threshold * particles
+  OdometryMotionModelOptions motion{0.05, 0.01, 0.05, 0.01, 1e-3, 1e-3};
+  double sigma = 0.05;               // m, beam endpoint model of the likelihood (GMapping's sigma)
+  double likelihood_skip = 2;        // use every n-th beam in the likelihood (GMapping's lskip + 1)
+  double likelihood_gain = 3.0;      // GMapping's lsigma-style temperature: log-likelihoods are divided by it
+  // Scan matcher (hill climbing of GMapping's optimize()): initial step and refinements.
+  double search_linear_step = 0.05;  // m
+  double search_angular_step = 0.05; // rad
+  int search_refinements = 5;
+  // Proposal: poses evaluated around the mode to fit the Gaussian (grid of +-k steps).
+  double proposal_linear_delta = 0.02;   // m
+  double proposal_angular_delta = 0.01;  // rad
+  std::uint64_t seed = 42;
+  grid::OccupancyGridOptions map;
+  grid::ScanInsertionOptions insertion;
+
+  Status Validate() const;
+};
+
+struct RbpfStats {
+  int scans = 0;
+  int updates = 0;
+  int resamplings = 0;
+  int particles = 0;
+  std::size_t live_tiles = 0;    // distinct tiles alive over all particles
+  std::size_t tile_bytes = 0;
+  std::size_t peak_tile_bytes = 0;
+};
+
+class Rbpf {
+ public:
+  explicit Rbpf(const RbpfOptions& options);
+  ~Rbpf();
+  Rbpf(const Rbpf&) = delete;
+  Rbpf& operator=(const Rbpf&) = delete;
+
+  void AddScan(const msg::LaserScan& scan, const Pose2& odometry);
+  void Finish();
+  // The best particle's trajectory: its pose at every update, carried to the scans in between by
+  // the raw odometry increments.
+  std::vector<Pose2> Trajectory() const;
+  // The best particle's map.
+  grid::OccupancyGrid BuildMap() const;
+  const RbpfStats& stats() const { return stats_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  RbpfStats stats_;
+};
+
+}  // namespace semnav::slam

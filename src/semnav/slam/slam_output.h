@@ -1,0 +1,18 @@
+#pragma once
+
+// Writing what `semnav slam` produces: the TUM trajectory (one pose per scan, stamped with the scan's
+// ipc_timestamp), the map (map_server YAML + PGM) and a PNG preview. Nothing is written unless every
+// output can be produced; each file is written atomically.
+
+#include <filesystem>
+#include <vector>
+
+#include "semnav/io/carmen_log.h"
+#include "semnav/slam/slam_runner.h"
+
+namespace semnav::slam {
+
+Status WriteSlamOutputs(const std::vector<io::CarmenLaser>& scans, const SlamRunResult& result,
+                        const std::filesystem::path& map_yaml, const std::filesystem::path& trajectory);
+
+}  // namespace semnav::slam

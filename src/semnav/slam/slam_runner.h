@@ -1,0 +1,42 @@
+#pragma once
+
+// Runs a SLAM mode over the scans of a log: the engine behind `semnav slam` and the benchmark.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "semnav/grid/occupancy_grid.h"
+#include "semnav/io/carmen_log.h"
+#include "semnav/slam/graph_slam.h"
+#include "semnav/slam/rbpf.h"
+
+namespace semnav::slam {
+
+enum class SlamMode {
+  kGraph,  // default: submaps + pose graph with loop closures (graph_slam.h)
+  kRbpf,   // GMapping's Rao-Blackwellized particle filter (rbpf.h)
+};
+Result<SlamMode> ParseSlamMode(const std::string& name);
+const char* SlamModeName(SlamMode mode);
+
+struct SlamConfig {
+  SlamMode mode = SlamMode::kGraph;
+  GraphSlamOptions graph;
+  RbpfOptions rbpf;
+};
+
+struct SlamRunResult {
+  std::vector<Pose2> trajectory;  // T_map_base_link of every scan, in input order
+  grid::OccupancyGrid map{grid::OccupancyGridOptions{}};
+  int scans = 0;
+  int integrated_scans = 0;       // nodes (graph) / filter updates (rbpf)
+  std::string details;            // one line of mode-specific counters
+};
+
+// `progress(done, total)` is called every few hundred scans. Throws SemnavError when `scans` is empty.
+SlamRunResult RunSlam(const std::vector<io::CarmenLaser>& scans, const SlamConfig& config,
+                      const std::function<void(int, int)>& progress = {});
+
+}  // namespace semnav::slam
