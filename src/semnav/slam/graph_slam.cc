@@ -1,5 +1,7 @@
 #include "semnav/slam/graph_slam.h"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 
 #include "semnav/slam/internal/graph_slam_impl.h"
@@ -54,29 +56,25 @@ Pose2 GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points,
   const internal::Submap& target = *submaps[static_cast<std::size_t>(active.front())].submap;
   ScanMatchResult best = RefineScanMatch(target.field(), points, predicted, predicted, options.front_end);
   if (best.score >= options.rescue_score) return best.pose;
-  // Poor fit (fast turn, odometry slip): exhaustive search over a small window at the field's cell
-  // and an angle step of ~0.5 deg, then refine from the best candidate.
+  // Poor fit: fast turn, wheel slip, or odometry that stalled and then jumped (MIT CSAIL's FLASER
+  // poses do this). Branch-and-bound search of a wider window on the active submap, then refine
+  // from the best discrete pose with the prior moved there.
   ++stats->rescues;
-  const double res = target.field().resolution();
-  const int n_lin = static_cast<int>(std::ceil(options.rescue_linear_window / res));
-  const double angle_step = DegToRad(0.5);
-  const int n_ang = static_cast<int>(std::ceil(options.rescue_angular_window / angle_step));
-  const std::vector<Eigen::Vector2d> sparse = ThinPoints(points, options.loop_point_spacing);
-  Pose2 seed = predicted;
-  double seed_score = -1.0;
-  for (int a = -n_ang; a <= n_ang; ++a) {
-    for (int ix = -n_lin; ix <= n_lin; ++ix) {
-      for (int iy = -n_lin; iy <= n_lin; ++iy) {
-        const Pose2 candidate(predicted.x() + ix * res, predicted.y() + iy * res, predicted.theta() + a * angle_step);
-        const double s = ScoreScan(target.field(), sparse, candidate);
-        if (s > seed_score) {
-          seed_score = s;
-          seed = candidate;
-        }
-      }
-    }
+  const FieldPyramid pyramid(target.field(), 5);
+  CorrelativeSearchOptions search;
+  search.linear_window = options.rescue_linear_window;
+  search.angular_window = options.rescue_angular_window;
+  search.angular_step = DegToRad(0.5);
+  search.min_score = 0.2;
+  const auto coarse = CorrelativeScanMatch(pyramid, ThinPoints(points, options.loop_point_spacing), predicted, search);
+  if (!coarse) {
+    spdlog::debug("slam: scan {}: front-end score {:.2f}, rescue search found nothing", scans.size(), best.score);
+    return best.pose;
   }
-  const ScanMatchResult rescued = RefineScanMatch(target.field(), points, seed, predicted, options.front_end);
+  const ScanMatchResult rescued = RefineScanMatch(target.field(), points, coarse->pose, coarse->pose, options.front_end);
+  spdlog::debug("slam: scan {}: front-end score {:.2f}, rescued {:.2f} (moved {:.2f} m, {:.1f} deg)", scans.size(),
+                best.score, rescued.score, (rescued.pose.translation() - predicted.translation()).norm(),
+                RadToDeg(WrapAngle(rescued.pose.theta() - predicted.theta())));
   return rescued.score > best.score ? rescued.pose : best.pose;
 }
 
@@ -130,7 +128,9 @@ void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
     record.local = odometry;
     m.AddNode(scan, odometry, &stats_);
   } else {
-    const Pose2 predicted = m.last_local * m.last_odometry.between(odometry);
+    const bool stalled = odometry.isApprox(m.anchor_odometry, 1e-9);
+    const Pose2 predicted =
+        stalled ? m.last_local * m.last_increment : m.anchor_local * m.anchor_odometry.between(odometry);
     record.local = points.size() >= 10 ? m.MatchFrontEnd(points, predicted, &stats_) : predicted;
     m.path_length += (record.local.translation() - m.last_local.translation()).norm();
     const Pose2 since_node = m.nodes.back().local.between(record.local);
@@ -144,10 +144,14 @@ void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
       }
     }
   }
+  if (!m.scans.empty()) m.last_increment = m.last_local.between(record.local);
+  if (m.scans.empty() || !odometry.isApprox(m.anchor_odometry, 1e-9)) {
+    m.anchor_local = record.local;
+    m.anchor_odometry = odometry;
+  }
   record.node = static_cast<int>(m.nodes.size()) - 1;
   m.scans.push_back(record);
   m.last_local = record.local;
-  m.last_odometry = odometry;
   ++stats_.scans;
 }
 

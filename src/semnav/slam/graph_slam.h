@@ -37,8 +37,8 @@ struct GraphSlamOptions {
   // Front end.
   RefineOptions front_end;             // Gauss-Newton; prior weights towards the odometry prediction
   double rescue_score = 0.5;           // below this mean field value the front end also runs a search
-  double rescue_linear_window = 0.15;  // m
-  double rescue_angular_window = 0.10; // rad
+  double rescue_linear_window = 0.6;   // m, +- window of the rescue search
+  double rescue_angular_window = 0.35; // rad
   // A scan becomes a node when it moved this far from the previous node (either threshold).
   double node_min_distance = 0.15;  // m
   double node_min_angle = 0.10;     // rad

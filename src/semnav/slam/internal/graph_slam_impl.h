@@ -43,7 +43,12 @@ struct GraphSlam::Impl {
   std::deque<int> active;  // indices into submaps, oldest first (the matching target)
   std::vector<ScanRecord> scans;
   Pose2 last_local;
-  Pose2 last_odometry;
+  Pose2 last_increment;      // local motion of the previous scan (constant-velocity prediction)
+  // The local pose and odometry of the last scan whose odometry differed from its predecessor's:
+  // odometry that stalls for a few scans and then jumps (MIT CSAIL) is applied from there, so the
+  // jump is not counted on top of the motion the matcher already tracked during the stall.
+  Pose2 anchor_local;
+  Pose2 anchor_odometry;
   double path_length = 0.0;
   double last_closure_path_length = 0.0;
   int nodes_since_optimization = 0;
