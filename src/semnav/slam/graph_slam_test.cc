@@ -1,0 +1,95 @@
+#include "semnav/slam/graph_slam.h"
+
+#include <gtest/gtest.h>
+
+#include "semnav/core/testing/shared_data.h"
+#include "semnav/io/carmen_log.h"
+#include "semnav/slam/rbpf.h"
+#include "semnav/slam/relations_metric.h"
+#include "semnav/slam/slam_runner.h"
+
+namespace semnav::slam {
+namespace {
+
+#ifdef SEMNAV_SANITIZED
+constexpr std::size_t kSegmentScans = 500;
+#else
+constexpr std::size_t kSegmentScans = 2500;
+#endif
+
+struct Segment {
+  std::vector<io::CarmenLaser> scans;
+  std::vector<Relation> relations;  // those whose both ends are scans of the segment
+};
+
+Segment IntelSegment(const std::filesystem::path& shared) {
+  Segment s;
+  s.scans = io::LoadScans(shared / "datasets/laser/intel/intel.clf.gz");
+  s.scans.resize(std::min(s.scans.size(), kSegmentScans));
+  std::vector<double> stamps;
+  for (const auto& scan : s.scans) stamps.push_back(scan.scan.header.stamp.seconds());
+  std::sort(stamps.begin(), stamps.end());
+  const auto has_scan = [&stamps](double t) {
+    const auto it = std::lower_bound(stamps.begin(), stamps.end(), t - 1e-3);
+    return it != stamps.end() && *it <= t + 1e-3;
+  };
+  for (const Relation& r : ReadRelations(shared / "datasets/laser/intel/intel.relations").ValueOrThrow()) {
+    if (has_scan(r.t1) && has_scan(r.t2)) s.relations.push_back(r);
+  }
+  return s;
+}
+
+double MeanTranslationError(const Segment& s, const std::vector<Pose2>& poses) {
+  std::vector<TimedPose> trajectory;
+  for (std::size_t i = 0; i < s.scans.size(); ++i) trajectory.push_back({s.scans[i].scan.header.stamp.seconds(), poses[i]});
+  return EvaluateRelations(trajectory, s.relations, {}).ValueOrThrow().translation.mean;
+}
+
+void ExpectBeatsOdometry(SlamMode mode, double max_error) {
+  SEMNAV_REQUIRE_SHARED_DATA(shared);
+  const Segment segment = IntelSegment(shared);
+  ASSERT_GT(segment.relations.size(), 50u);
+  std::vector<Pose2> odometry;
+  for (const auto& s : segment.scans) odometry.push_back(s.odom_pose);
+  SlamConfig config;
+  config.mode = mode;
+  const SlamRunResult result = RunSlam(segment.scans, config);
+  ASSERT_EQ(result.trajectory.size(), segment.scans.size());  // a pose for every scan
+  const double slam_error = MeanTranslationError(segment, result.trajectory);
+  const double odometry_error = MeanTranslationError(segment, odometry);
+  ::testing::Test::RecordProperty("slam_error", std::to_string(slam_error));
+  EXPECT_LT(slam_error, odometry_error) << "odometry " << odometry_error;
+  EXPECT_LT(slam_error, max_error) << "odometry " << odometry_error;
+  const auto counts = result.map.CountStates();
+  EXPECT_GT(counts.occupied, 1000u);
+  EXPECT_GT(counts.free, 10000u);
+}
+
+TEST(GraphSlam, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kGraph, 0.05); }
+
+TEST(Rbpf, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kRbpf, 0.15); }
+
+TEST(SlamRunner, ALogWithoutScansIsAClearError) {
+  try {
+    RunSlam({}, SlamConfig{});
+    FAIL() << "expected an error";
+  } catch (const SemnavError& e) {
+    EXPECT_NE(std::string(e.what()).find("no laser scans"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Rbpf, IsDeterministicUnderASeed) {
+  SEMNAV_REQUIRE_SHARED_DATA(shared);
+  std::vector<io::CarmenLaser> scans = io::LoadScans(shared / "datasets/laser/intel/intel.clf.gz");
+  scans.resize(300);
+  SlamConfig config;
+  config.mode = SlamMode::kRbpf;
+  config.rbpf.particles = 8;
+  const auto a = RunSlam(scans, config).trajectory;
+  const auto b = RunSlam(scans, config).trajectory;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].isApprox(b[i], 0.0)) << i;
+}
+
+}  // namespace
+}  // namespace semnav::slam
