@@ -3,9 +3,10 @@
 // (`naive`) and semnav's fusion; precision / recall (seed 002 table 4) and position errors against
 // the ground truth, plus the projection + fusion time per frame with 20 detections.
 //
-// Ground truth per run: the objects of ground_truth/objects.json that the run could have mapped,
-// i.e. with at least 3 true detections (sim_source "true") that the projector turned into a world
-// point. For the monocular camera only floor-standing objects count (seed 002 maps objects on the
+// Ground truth per run: mapped objects are matched against every object of ground_truth/objects.json
+// (a correct object is never a false positive), but a missed object counts as a false negative only
+// if the run could have mapped it, i.e. it had at least 3 true detections (sim_source "true") that the
+// projector turned into a world point. For the monocular camera only floor-standing objects count (seed 002 maps objects on the
 // floor; its ground-plane assumption cannot place a cup on a table); detections of other objects
 // still go into the map, so if they become objects they count as false positives.
 // Usage: object_map_benchmark [SEEDS=10] [WORK_DIR=/tmp/semnav_object_map_benchmark] [--timing-only]
@@ -71,14 +72,22 @@ void RunConfig(const sim::Dataset& dataset, objects::ProjectionMode mode, const 
     ++totals.frames;
   }
   std::vector<objects::MappedObject> truth;
+  std::vector<char> observable;
   for (const auto& o : sim::LoadGroundTruthObjects(dataset.objects).ValueOrThrow()) {
     const bool on_floor = o.position.z() - 0.5 * o.size.z() < 0.01;
-    if (usable_true[o.id] >= 3 && (!mono || on_floor)) truth.push_back({std::to_string(o.id), o.class_name, o.position, o.size, o.yaw, 1.0, 0});
+    truth.push_back({std::to_string(o.id), o.class_name, o.position, o.size, o.yaw, 1.0, 0});
+    observable.push_back(usable_true[o.id] >= 3 && (!mono || on_floor));
   }
   const objects::Evaluation e = objects::EvaluateObjectMap(builder->Objects(), truth, objects::EvaluationOptions{});
+  std::vector<char> matched(truth.size(), 0);
+  for (int j : e.match_of_mapped) {
+    if (j >= 0) matched[j] = 1;
+  }
+  for (std::size_t j = 0; j < truth.size(); ++j) {
+    if (observable[j] && !matched[j]) ++totals.scores.false_negatives;
+  }
   totals.scores.true_positives += e.overall.true_positives;
   totals.scores.false_positives += e.overall.false_positives;
-  totals.scores.false_negatives += e.overall.false_negatives;
   totals.errors.insert(totals.errors.end(), e.errors.begin(), e.errors.end());
 }
 
