@@ -1,0 +1,70 @@
+#pragma once
+
+// The stages of `semnav demo` on the built-in world: simulate -> SLAM -> detections (simulated
+// detector) -> projection + fusion -> semantic map bundle -> commands -> drive -> report. Each stage
+// is a function of the previous stages' results so the report can say what each cost.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "semnav/core/pose2.h"
+#include "semnav/grid/occupancy_grid.h"
+#include "semnav/nav/navigator.h"
+#include "semnav/nav/rooms.h"
+#include "semnav/objects/evaluation.h"
+#include "semnav/objects/mapped_object.h"
+#include "semnav/sim/dataset.h"
+#include "semnav/sim/world.h"
+
+namespace semnav::cli::demo {
+
+struct TrajectoryErrors {
+  double mean_m = 0.0;
+  double rms_m = 0.0;
+  double max_m = 0.0;
+  double final_m = 0.0;
+  double mean_yaw_deg = 0.0;
+};
+
+struct SlamStage {
+  std::vector<Time> stamps;          // one per scan
+  std::vector<Pose2> T_map_base;     // SLAM, one per scan
+  std::vector<Pose2> T_odom_base;    // raw odometry, one per scan
+  grid::OccupancyGrid map{grid::OccupancyGridOptions{}};
+  TrajectoryErrors slam_errors;      // against the simulator's ground truth
+  TrajectoryErrors odometry_errors;  // raw wheel odometry against ground truth
+  Pose2 T_world_map;                 // anchors the SLAM map frame on the first ground-truth pose
+  int integrated_scans = 0;
+};
+
+// Runs the default SLAM mode on the dataset's CARMEN log and scores it against ground truth.
+SlamStage RunSlamStage(const sim::Dataset& dataset);
+
+struct MappingStage {
+  std::vector<objects::MappedObject> objects;
+  nav::RoomsFile rooms;
+  std::vector<nav::PlateRejection> rejected_plates;
+  int frames = 0;
+  int detections = 0;
+  int observations = 0;
+};
+
+// Projects the RGB-D camera's simulated detections with SLAM poses and fuses them (semnav fusion);
+// door-plate readings are fused against the building's room-number table.
+MappingStage RunMappingStage(const sim::Dataset& dataset, const sim::World& world, const SlamStage& slam);
+
+// Ground-truth objects of the dataset as map-frame MappedObjects (map frame = SLAM map frame).
+std::vector<objects::MappedObject> GroundTruthInMapFrame(const sim::Dataset& dataset, const Pose2& T_world_map);
+
+struct DriveOutcome {
+  bool arrived = false;
+  double final_distance_m = 0.0;  // true final position to the goal
+  double min_clearance_m = 0.0;   // nearest obstacle seen along the drive (true world)
+  double seconds = 0.0;           // simulated driving time
+};
+
+// Drives the simulated robot (true world, accel-limited follower) along `path` (map frame).
+DriveOutcome DrivePath(const sim::World& world, const Pose2& T_world_map, const nav::Path& path);
+
+}  // namespace semnav::cli::demo
