@@ -69,10 +69,10 @@ objects:
   - {class: book, position: [11.6, 3.5, 0], yaw_deg: 0, size: [0.25, 0.2, 0.06]}
   - {class: chair, position: [7.2, 3.8, 0], yaw_deg: 0, size: [0.6, 0.6, 0.9]}
   # room 803 (guest room 803)
-  - {class: bed, position: [13.4, 1.4, 0], yaw_deg: -90, size: [2, 1.5, 0.6]}
+  - {class: bed, position: [13.3, 1.05, 0], yaw_deg: -90, size: [1.9, 1.4, 0.6]}
   - {class: chair, position: [17, 3.8, 0], yaw_deg: 0, size: [0.5, 0.5, 0.9]}
   - {class: book, position: [17.2, 0.6, 0], yaw_deg: 0, size: [0.3, 0.22, 0.08]}
-  - {class: clock, position: [15, 0.05, 1.7], yaw_deg: 0, size: [0.3, 0.06, 0.3]}
+  - {class: clock, position: [15, 0.05, 1.3], yaw_deg: 0, size: [0.3, 0.06, 0.3]}
   # room 804 (kitchen 804)
   - {class: refrigerator, position: [23.5, 0.5, 0], yaw_deg: 0, size: [0.7, 0.7, 1.8]}
   - {class: dining table, position: [19.4, 1.5, 0], yaw_deg: 0, size: [1.4, 0.9, 0.75]}
@@ -96,10 +96,10 @@ objects:
   - {class: tv, position: [4.6, 17.8, 0.9], yaw_deg: 0, size: [1, 0.1, 0.6]}
   - {class: potted plant, position: [5.4, 13.6, 0], yaw_deg: 0, size: [0.45, 0.45, 0.9]}
   # room 807 (guest room 807)
-  - {class: bed, position: [7.4, 16.6, 0], yaw_deg: 90, size: [2, 1.5, 0.6]}
+  - {class: bed, position: [7.3, 16.95, 0], yaw_deg: 90, size: [1.9, 1.4, 0.6]}
   - {class: chair, position: [11, 14.2, 0], yaw_deg: 0, size: [0.5, 0.5, 0.9]}
   - {class: book, position: [11.2, 17.4, 0], yaw_deg: 0, size: [0.3, 0.22, 0.08]}
-  - {class: clock, position: [9, 17.95, 1.7], yaw_deg: 0, size: [0.3, 0.06, 0.3]}
+  - {class: clock, position: [9, 17.95, 1.3], yaw_deg: 0, size: [0.3, 0.06, 0.3]}
   # room 808 (lounge 808)
   - {class: couch, position: [16.6, 17.3, 0], yaw_deg: 0, size: [2, 0.9, 0.85]}
   - {class: tv, position: [12.25, 16, 0.6], yaw_deg: 90, size: [1.1, 0.1, 0.65]}
@@ -150,10 +150,10 @@ objects:
   - {class: vase, position: [23.3, 7.8, 0], yaw_deg: 0, size: [0.25, 0.25, 0.5]}
   - {class: laptop, position: [27.2, 8.2, 0], yaw_deg: 0, size: [0.35, 0.25, 0.25]}
   # corridor
-  - {class: potted plant, position: [0.6, 12.4, 0], yaw_deg: 0, size: [0.45, 0.45, 1.0]}
-  - {class: potted plant, position: [29.4, 5.6, 0], yaw_deg: 0, size: [0.45, 0.45, 1.0]}
-  - {class: potted plant, position: [15, 12.6, 0], yaw_deg: 0, size: [0.45, 0.45, 1.0]}
-  - {class: chair, position: [29.4, 9.0, 0], yaw_deg: 180, size: [0.5, 0.5, 0.9]}
+  - {class: potted plant, position: [0.4, 12.6, 0], yaw_deg: 0, size: [0.45, 0.45, 1.0]}
+  - {class: potted plant, position: [29.6, 5.4, 0], yaw_deg: 0, size: [0.45, 0.45, 1.0]}
+  - {class: potted plant, position: [13.2, 12.65, 0], yaw_deg: 0, size: [0.45, 0.45, 1.0]}
+  - {class: chair, position: [29.6, 9.0, 0], yaw_deg: 180, size: [0.5, 0.5, 0.9]}
 robot:
   radius: 0.2
   wheel_diameter: 0.15      # D (seed 000 eq. 1)
@@ -166,7 +166,7 @@ robot:
   max_angular_accel: 3.0
 sensors:
   laser: {mount: {xyz: [0.0, 0.0, 0.25], rpy_deg: [0, 0, 0]}, beams: 361, fov_deg: 180, max_range: 20.0, min_range: 0.05, rate: 5}
-  rgbd: {mount: {xyz: [0.1, 0.0, 0.9], tilt_deg: 10}, width: 320, height: 240, fx: 262.5, fy: 262.5, cx: 159.5, cy: 119.5, rate: 2, min_depth: 0.3, max_depth: 6.0}
+  rgbd: {mount: {xyz: [0.1, 0.0, 0.9], tilt_deg: 10}, width: 320, height: 240, fx: 262.5, fy: 262.5, cx: 159.5, cy: 119.5, rate: 3, min_depth: 0.3, max_depth: 6.0}
   mono: {mount: {xyz: [0.12, 0.0, 0.5], tilt_deg: 15}, width: 640, height: 480, fx: 500, fy: 500, cx: 319.5, cy: 239.5, rate: 2}
 # The default route: along the corridor ring, into every room to its middle and out again, and once
 # more along the south corridor to close the loop.
@@ -176,49 +176,94 @@ route:
     - [1, 6]
     - [3, 6]
     - [3, 2.5]
+    - [2.2, 2.5]
+    - [3.8, 2.5]
+    - [3, 2.5]
     - [3, 6]
     - [4.6, 6]
+    - [4.6, 9]
+    - [4.1, 9]
+    - [5.1, 9]
     - [4.6, 9]
     - [4.6, 6]
     - [9, 6]
     - [9, 2.5]
+    - [8.2, 2.5]
+    - [9.8, 2.5]
+    - [9, 2.5]
     - [9, 6]
     - [15, 6]
+    - [15, 2.5]
+    - [14.2, 2.5]
+    - [15.8, 2.5]
     - [15, 2.5]
     - [15, 6]
     - [15, 6]
     - [15, 9]
+    - [14.5, 9]
+    - [15.5, 9]
+    - [15, 9]
     - [15, 6]
     - [21, 6]
+    - [21, 2.5]
+    - [20.2, 2.5]
+    - [21.8, 2.5]
     - [21, 2.5]
     - [21, 6]
     - [25.4, 6]
     - [25.4, 9]
+    - [24.9, 9]
+    - [25.9, 9]
+    - [25.4, 9]
     - [25.4, 6]
     - [27, 6]
+    - [27, 2.5]
+    - [26.2, 2.5]
+    - [27.8, 2.5]
     - [27, 2.5]
     - [27, 6]
     - [29, 6]
     - [29, 12]
     - [27, 12]
     - [27, 15.5]
+    - [26.2, 15.5]
+    - [27.8, 15.5]
+    - [27, 15.5]
     - [27, 12]
     - [21, 12]
+    - [21, 15.5]
+    - [20.2, 15.5]
+    - [21.8, 15.5]
     - [21, 15.5]
     - [21, 12]
     - [20.2, 12]
     - [20.2, 9]
+    - [19.7, 9]
+    - [20.7, 9]
+    - [20.2, 9]
     - [20.2, 12]
     - [15, 12]
+    - [15, 15.5]
+    - [14.2, 15.5]
+    - [15.8, 15.5]
     - [15, 15.5]
     - [15, 12]
     - [9.8, 12]
     - [9.8, 9]
+    - [9.3, 9]
+    - [10.3, 9]
+    - [9.8, 9]
     - [9.8, 12]
     - [9, 12]
     - [9, 15.5]
+    - [8.2, 15.5]
+    - [9.8, 15.5]
+    - [9, 15.5]
     - [9, 12]
     - [3, 12]
+    - [3, 15.5]
+    - [2.2, 15.5]
+    - [3.8, 15.5]
     - [3, 15.5]
     - [3, 12]
     - [1, 12]

@@ -27,7 +27,7 @@ struct DatasetFrame {
   Pose2 T_world_base;                // ground truth (map frame)
   Pose2 odometry;                    // wheel odometry T_odom_base; odom = map at the first step
   Pose3 T_world_camera;              // ground truth of the optical frame
-  double angular_speed = 0.0;        // rad/s at the frame (motion blur above ~0.6)
+  double angular_speed = 0.0;        // rad/s at the frame (motion blur above ~0.4)
 };
 
 struct DatasetCamera {

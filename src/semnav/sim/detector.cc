@@ -30,8 +30,8 @@ Status SimulatedDetectorOptions::Validate() const {
   if (!(full_rate_distance > 0.0 && max_distance > full_rate_distance)) {
     return MakeError(ErrorCode::kInvalidArgument, "detector needs 0 < full_rate_distance < max_distance");
   }
-  if (!(min_height_px >= 0.0 && full_rate_height_px > min_height_px)) {
-    return MakeError(ErrorCode::kInvalidArgument, "detector needs 0 <= min_height_px < full_rate_height_px");
+  if (!(min_height >= 0.0 && full_rate_height > min_height && full_rate_height <= 1.0)) {
+    return MakeError(ErrorCode::kInvalidArgument, "detector needs 0 <= min_height < full_rate_height <= 1");
   }
   if (!(min_visible_fraction >= 0.0 && full_visible_fraction > min_visible_fraction && full_visible_fraction <= 1.0)) {
     return MakeError(ErrorCode::kInvalidArgument, "detector needs 0 <= min_visible_fraction < full_visible_fraction <= 1");
@@ -58,13 +58,13 @@ Result<SimulatedDetector> SimulatedDetector::Create(const SimulatedDetectorOptio
   return SimulatedDetector(options);
 }
 
-double SimulatedDetector::DetectionProbability(double distance, double height_px, double inside_fraction,
+double SimulatedDetector::DetectionProbability(double distance, double height_fraction, double inside_fraction,
                                                double visible_fraction) const {
   const SimulatedDetectorOptions& o = options_;
-  if (distance >= o.max_distance || height_px < o.min_height_px || visible_fraction < o.min_visible_fraction) return 0.0;
+  if (distance >= o.max_distance || height_fraction < o.min_height || visible_fraction < o.min_visible_fraction) return 0.0;
   const double f_distance =
       distance <= o.full_rate_distance ? 1.0 : (o.max_distance - distance) / (o.max_distance - o.full_rate_distance);
-  const double f_size = std::min(1.0, (height_px - o.min_height_px) / (o.full_rate_height_px - o.min_height_px));
+  const double f_size = std::min(1.0, (height_fraction - o.min_height) / (o.full_rate_height - o.min_height));
   const double f_visible = std::min(1.0, (visible_fraction - o.min_visible_fraction) /
                                              (o.full_visible_fraction - o.min_visible_fraction));
   const double f_truncation = std::pow(std::clamp(inside_fraction, 0.0, 1.0), o.truncation_exponent);

@@ -31,8 +31,10 @@ struct SimulatedDetectorOptions {
   double detection_probability = 0.9;
   double full_rate_distance = 3.5;      // m: beyond it the probability falls linearly ...
   double max_distance = 8.0;            // ... to 0 here
-  double full_rate_height_px = 40.0;    // boxes at least this tall are not penalised for size
-  double min_height_px = 8.0;           // smaller boxes are never detected
+  // Box height as a fraction of the image height (so the model holds for any resolution): at least
+  // full_rate_height no size penalty, below min_height never detected (7 / 29 px at 480 rows).
+  double full_rate_height = 0.06;
+  double min_height = 0.015;
   double min_visible_fraction = 0.3;    // visible / unoccluded pixels below this: missed
   double full_visible_fraction = 0.7;   // at and above: no occlusion penalty (linear in between)
   double truncation_exponent = 2.0;     // probability *= (fraction of the box inside the image)^k
@@ -48,9 +50,9 @@ struct SimulatedDetectorOptions {
       {"clock", {"tv"}}};
   double false_positives_per_frame = 0.05;  // background false positives, Poisson mean per image
   // Seed 002 cluster 1: motion blur while turning faster than this.
-  double blur_angular_speed = 0.6;          // rad/s
+  double blur_angular_speed = 0.4;          // rad/s
   double blur_false_positives_per_frame = 1.0;  // Poisson mean per blurred image
-  double blur_detection_factor = 0.6;       // detection probability multiplier while blurred
+  double blur_detection_factor = 0.8;       // detection probability multiplier while blurred
   // Seed 002 cluster 2: the bottom edge off the floor contact, by a fraction of the box height.
   double contact_error_probability = 0.2;
   double contact_error_min = 0.08;
@@ -88,9 +90,9 @@ class SimulatedDetector {
 
   const SimulatedDetectorOptions& options() const { return options_; }
 
-  // Probability that a box of `height_px`, `distance` m away, `inside_fraction` inside the image and
+  // Probability that a box `height_fraction` of the image tall, `distance` m away, `inside_fraction` inside the image and
   // `visible_fraction` unoccluded is detected (not blurred). Exposed for tests.
-  double DetectionProbability(double distance, double height_px, double inside_fraction, double visible_fraction) const;
+  double DetectionProbability(double distance, double height_fraction, double inside_fraction, double visible_fraction) const;
 
  private:
   explicit SimulatedDetector(const SimulatedDetectorOptions& options) : options_(options) {}

@@ -132,7 +132,8 @@ std::vector<SimulatedDetection> SimulatedDetector::Detect(const Scene& scene, co
     }
     const WorldObject& object = world.objects[static_cast<std::size_t>(box.ref)];
     if (visible >= o.min_visible_fraction) in_view.emplace_back(clipped, object.class_name);
-    const double quality = DetectionProbability(distance, clipped.height(), clipped.area() / full->area(), visible);
+    const double quality =
+        DetectionProbability(distance, clipped.height() / camera.height(), clipped.area() / full->area(), visible);
     const double p = quality * (blurred ? o.blur_detection_factor : 1.0);
     if (uniform(rng) >= p) continue;
     Box2 noisy = clipped;

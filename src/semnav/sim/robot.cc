@@ -18,7 +18,7 @@ Status EncoderErrorOptions::Validate() const {
 }
 
 Status FollowerOptions::Validate() const {
-  if (!(waypoint_tolerance > 0.0 && turn_in_place_angle > 0.0 && heading_gain > 0.0 && slow_down_distance > 0.0)) {
+  if (!(turn_in_place_speed > 0.0 && waypoint_tolerance > 0.0 && turn_in_place_angle > 0.0 && heading_gain > 0.0 && slow_down_distance > 0.0)) {
     return MakeError(ErrorCode::kInvalidArgument, "follower options must be > 0");
   }
   return Status::Ok();
@@ -41,7 +41,9 @@ Twist RouteFollower::Step(const Pose2& pose, const Twist& current, double dt) {
     const double distance = to_goal.norm();
     const double error = WrapAngle(std::atan2(to_goal.y(), to_goal.x()) - pose.theta());
     target.w = std::clamp(options_.heading_gain * error, -robot_.max_angular_speed, robot_.max_angular_speed);
-    if (std::abs(error) < options_.turn_in_place_angle) {
+    if (std::abs(error) >= options_.turn_in_place_angle) {
+      target.w = std::clamp(target.w, -options_.turn_in_place_speed, options_.turn_in_place_speed);
+    } else {
       // Drive, slower near the waypoint and while the heading is still off.
       const double ramp = std::min(1.0, distance / options_.slow_down_distance);
       target.v = robot_.max_linear_speed * std::max(0.15, ramp) * std::cos(error);

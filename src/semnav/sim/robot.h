@@ -31,6 +31,7 @@ struct FollowerOptions {
   double waypoint_tolerance = 0.12;    // m: waypoint reached
   double turn_in_place_angle = 0.3;    // rad: heading error above which the robot turns on the spot
   double heading_gain = 2.5;           // rad/s per rad of heading error
+  double turn_in_place_speed = 0.5;    // rad/s cap while turning on the spot (above the detector's blur threshold)
   double slow_down_distance = 0.6;     // m: linear speed ramps down before a waypoint
   Status Validate() const;
 };

@@ -120,17 +120,19 @@ TEST(SimulatedDetectorTest, FarObjectsFollowTheDistanceModel) {
   o.false_positives_per_frame = 0.0;
   const SimulatedDetector detector = SimulatedDetector::Create(o).ValueOrThrow();
   // Analytic model: full rate up close, linear fall to zero at max_distance, size and occlusion terms.
-  EXPECT_DOUBLE_EQ(detector.DetectionProbability(2.0, 100.0, 1.0, 1.0), o.detection_probability);
-  EXPECT_DOUBLE_EQ(detector.DetectionProbability(0.5 * (o.full_rate_distance + o.max_distance), 100.0, 1.0, 1.0),
+  EXPECT_DOUBLE_EQ(detector.DetectionProbability(2.0, 0.5, 1.0, 1.0), o.detection_probability);
+  EXPECT_DOUBLE_EQ(detector.DetectionProbability(0.5 * (o.full_rate_distance + o.max_distance), 0.5, 1.0, 1.0),
                    0.5 * o.detection_probability);
-  EXPECT_EQ(detector.DetectionProbability(o.max_distance + 0.1, 100.0, 1.0, 1.0), 0.0);
-  EXPECT_EQ(detector.DetectionProbability(2.0, o.min_height_px - 1.0, 1.0, 1.0), 0.0);
-  EXPECT_EQ(detector.DetectionProbability(2.0, 100.0, 1.0, o.min_visible_fraction - 0.01), 0.0);
-  EXPECT_NEAR(detector.DetectionProbability(2.0, 100.0, 0.5, 1.0), o.detection_probability * 0.25, 1e-12);
-  // Sampled rate at 6 m matches the model (the tv is ~26 px tall there: the size term counts too).
+  EXPECT_EQ(detector.DetectionProbability(o.max_distance + 0.1, 0.5, 1.0, 1.0), 0.0);
+  EXPECT_EQ(detector.DetectionProbability(2.0, 0.9 * o.min_height, 1.0, 1.0), 0.0);
+  EXPECT_NEAR(detector.DetectionProbability(2.0, 0.5 * (o.min_height + o.full_rate_height), 1.0, 1.0),
+              0.5 * o.detection_probability, 1e-12);
+  EXPECT_EQ(detector.DetectionProbability(2.0, 0.5, 1.0, o.min_visible_fraction - 0.01), 0.0);
+  EXPECT_NEAR(detector.DetectionProbability(2.0, 0.5, 0.5, 1.0), o.detection_probability * 0.25, 1e-12);
+  // Sampled rate at 6 m matches the model (distance term, the tv being ~26 of 240 px tall there).
   const double distance = 6.0;
-  const double height_px = 262.5 * 0.6 / distance;
-  const double expected = detector.DetectionProbability(distance, height_px, 1.0, 1.0);
+  const double height_fraction = 262.5 * 0.6 / distance / 240.0;
+  const double expected = detector.DetectionProbability(distance, height_fraction, 1.0, 1.0);
   EXPECT_GT(expected, 0.1);
   EXPECT_LT(expected, 0.5);
   EXPECT_NEAR(Measure(TvWorld(distance), o, 0.0).hit, expected, 0.03);
