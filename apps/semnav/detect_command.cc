@@ -53,54 +53,59 @@ struct Annotated {
   std::vector<uchar> bytes;
 };
 
+// Everything a run produces; written to disk only after every frame succeeded.
+struct RunOutputs {
+  nlohmann::ordered_json json = nlohmann::ordered_json::array();
+  std::vector<Annotated> annotated;
+  LatencySummary summary;
+  size_t detections = 0;
+};
+
+void DetectOne(Detector& detector, const ImageInput& input, const DetectArgs& args, bool single, bool out_is_file,
+               RunOutputs* run) {
+  msg::Image message;
+  message.encoding = "bgr8";
+  message.data = OrThrow(ReadImage(input.path));
+  if (input.stamp) message.header.stamp = *input.stamp;
+  const DetectionFrame frame = OrThrow(detector.Detect(message));
+  run->summary.Add(frame.timing);
+  run->detections += frame.detections.size();
+  run->json.push_back(DetectionFrameToJson(input.path.string(), frame));
+  if (single) {
+    for (const auto& d : frame.detections) {
+      fmt::print("{} {:.2f} [{:.0f}, {:.0f}, {:.0f}, {:.0f}]\n", d.class_name, d.score, d.bbox.min_x(), d.bbox.min_y(),
+                 d.bbox.size_x, d.bbox.size_y);
+    }
+  }
+  if (args.out.empty()) return;
+  cv::Mat canvas = message.data.clone();
+  DrawDetections(canvas, frame.detections);
+  Annotated a;
+  a.path = out_is_file ? fs::path(args.out) : fs::path(args.out) / (input.path.stem().string() + ".png");
+  if (!cv::imencode(a.path.extension().string(), canvas, a.bytes)) {
+    throw SemnavError(MakeError(ErrorCode::kInvalidArgument, "cannot encode an image of this type").WithFile(a.path.string()));
+  }
+  run->annotated.push_back(std::move(a));
+}
+
 int RunDetect(const DetectArgs& args) {
   auto detector = OrThrow(LoadDetector(args.model, MakeOptions(args.threads, args.score_threshold,
                                                                 args.nms_threshold, args.classes)));
   const auto inputs = OrThrow(ListImageInputs(args.input));
-  const bool out_is_file = !args.out.empty() && inputs.size() == 1 && IsImageFile(args.out) && !fs::is_directory(args.out);
-  nlohmann::ordered_json json = nlohmann::ordered_json::array();
-  std::vector<Annotated> annotated;  // written only when every frame succeeded
-  LatencySummary summary;
-  size_t total_detections = 0;
+  const bool single = inputs.size() == 1;
+  const bool out_is_file = !args.out.empty() && single && IsImageFile(args.out) && !fs::is_directory(args.out);
+  RunOutputs run;
   for (size_t i = 0; i < inputs.size(); ++i) {
-    const ImageInput& input = inputs[i];
-    const cv::Mat image = OrThrow(ReadImage(input.path));
-    msg::Image message;
-    message.encoding = "bgr8";
-    message.data = image;
-    if (input.stamp) message.header.stamp = *input.stamp;
-    const DetectionFrame frame = OrThrow(detector->Detect(message));
-    summary.Add(frame.timing);
-    total_detections += frame.detections.size();
-    json.push_back(DetectionFrameToJson(input.path.string(), frame));
-    if (inputs.size() == 1) {
-      for (const auto& d : frame.detections) {
-        fmt::print("{} {:.2f} [{:.0f}, {:.0f}, {:.0f}, {:.0f}]\n", d.class_name, d.score, d.bbox.min_x(),
-                   d.bbox.min_y(), d.bbox.size_x, d.bbox.size_y);
-      }
-    }
-    if (!args.out.empty()) {
-      cv::Mat canvas = image.clone();
-      DrawDetections(canvas, frame.detections);
-      Annotated a;
-      a.path = out_is_file ? fs::path(args.out) : fs::path(args.out) / (input.path.stem().string() + ".png");
-      if (!cv::imencode(a.path.extension().string(), canvas, a.bytes)) {
-        throw SemnavError(MakeError(ErrorCode::kInvalidArgument, "cannot encode an image of this type")
-                              .WithFile(a.path.string()));
-      }
-      annotated.push_back(std::move(a));
-    }
-    if (inputs.size() > 1 && ((i + 1) % 25 == 0 || i + 1 == inputs.size())) {
+    DetectOne(*detector, inputs[i], args, single, out_is_file, &run);
+    if (!single && ((i + 1) % 25 == 0 || i + 1 == inputs.size())) {
       fmt::print(stderr, "[detect] {}/{} images\n", i + 1, inputs.size());
     }
   }
-  for (const Annotated& a : annotated) {
+  for (const Annotated& a : run.annotated) {
     OrThrow(WriteFileAtomically(a.path, std::string_view(reinterpret_cast<const char*>(a.bytes.data()), a.bytes.size())));
   }
-  if (!args.json.empty()) {
-    OrThrow(WriteFileAtomically(args.json, (inputs.size() == 1 ? json[0] : json).dump(1) + "\n"));
-  }
-  fmt::print("semnav detect: {}: {} detection(s); {}\n", detector->card().name, total_detections, summary.OneLine());
+  if (!args.json.empty()) OrThrow(WriteFileAtomically(args.json, (single ? run.json[0] : run.json).dump(1) + "\n"));
+  fmt::print("semnav detect: {}: {} detection(s); {}\n", detector->card().name, run.detections, run.summary.OneLine());
   return kExitOk;
 }
 
