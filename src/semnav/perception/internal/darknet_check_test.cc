@@ -122,6 +122,16 @@ TEST(LoadErrorsTest, EachDocumentedLimitGetsItsAdvice) {
   EXPECT_NE(ExplainLoadFailure("yolov5", split, cv, "m.onnx").message.find("opset 12"), std::string::npos);
   EXPECT_NE(ExplainLoadFailure("yolox", {}, "error: Split: unequal", "m.onnx").message.find("opset 12"),
             std::string::npos);
+  // The nested form the ONNX importer throws for a YOLOv5 opset-13 export (ultralytics/yolov5 #10665).
+  const std::string nested =
+      "OpenCV(4.6.0) onnx_importer.cpp:1073: error: (-2:Unspecified error) in function 'handleNode'\n> Node "
+      "[Split@ai.onnx]:(onnx_node!/model.24/Split) parse error: OpenCV(4.6.0) slice_layer.cpp:274: error: "
+      "(-215:Assertion failed) splits > 0 && inpShape[axis_rw] % splits == 0 in function 'getMemoryShapes'\n";
+  const Error v5 = ExplainLoadFailure("yolov5", {}, nested, "v5.onnx");
+  EXPECT_NE(v5.message.find("opset 12"), std::string::npos) << v5.message;
+  EXPECT_NE(v5.message.find("Node [Split@ai.onnx]:(onnx_node!/model.24/Split): (-215:Assertion failed) splits > 0"),
+            std::string::npos) << v5.message;
+  EXPECT_EQ(v5.message.find('\n'), std::string::npos);
   const Error generic = ExplainLoadFailure("yolox", {}, cv, "m.onnx");
   EXPECT_EQ(generic.code, ErrorCode::kUnsupported);
   EXPECT_EQ(generic.file, "m.onnx");

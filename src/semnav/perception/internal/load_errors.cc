@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace semnav::perception::internal {
 namespace {
 
@@ -9,13 +11,20 @@ bool Contains(std::string_view haystack, std::string_view needle) {
   return haystack.find(needle) != std::string_view::npos;
 }
 
-// The useful line of a cv::Exception text ("... error: (-2:Unspecified error) <what> in function ...").
+// One line from a cv::Exception text. The ONNX importer nests the layer's error under a
+// "> Node [Split@ai.onnx]:(onnx_node!/model.24/Split) parse error: OpenCV(...) x.cpp:274: error:
+// (-215:Assertion failed) <what> in function ..." line: keep the node and the innermost <what>.
 std::string FirstLine(std::string_view message) {
+  std::string_view node;
+  if (const auto n = message.find("> Node ["); n != std::string_view::npos) {
+    node = message.substr(n + 2);
+    node = node.substr(0, std::min(node.find(" parse error"), node.find('\n')));
+  }
   std::string_view s = message;
-  if (const auto e = s.find("error: "); e != std::string_view::npos) s.remove_prefix(e + 7);
+  if (const auto e = s.rfind("error: "); e != std::string_view::npos) s.remove_prefix(e + 7);
   s = s.substr(0, s.find('\n'));
   if (const auto f = s.find(" in function"); f != std::string_view::npos) s = s.substr(0, f);
-  return std::string(s);
+  return node.empty() ? std::string(s) : fmt::format("{}: {}", node, s);
 }
 
 }  // namespace
