@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "semnav/core/error.h"
+#include "semnav/perception/internal/area_resize.h"
 
 namespace semnav::perception {
 
@@ -65,8 +66,11 @@ const cv::Mat& Preprocessor::Run(const cv::Mat& image, InputTransform* transform
   const ResizePlan plan = PlanResize(o, src->cols, src->rows);
   const cv::Mat* resized = src;
   if (src->cols != plan.width || src->rows != plan.height) {
-    const int interpolation = o.interpolation == Interpolation::kArea ? cv::INTER_AREA : cv::INTER_LINEAR;
-    cv::resize(*src, resized_, cv::Size(plan.width, plan.height), 0.0, 0.0, interpolation);
+    if (o.interpolation == Interpolation::kArea) {
+      internal::ResizeArea(*src, resized_, cv::Size(plan.width, plan.height));
+    } else {
+      cv::resize(*src, resized_, cv::Size(plan.width, plan.height), 0.0, 0.0, cv::INTER_LINEAR);
+    }
     resized = &resized_;
   }
   cv::split(*resized, planes_);
