@@ -1,0 +1,31 @@
+#include "semnav/slam/slam_output.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "semnav/core/atomic_file.h"
+#include "semnav/io/map_server.h"
+#include "semnav/io/tum_trajectory.h"
+
+namespace semnav::slam {
+
+Status WriteSlamOutputs(const std::vector<io::CarmenLaser>& scans, const SlamRunResult& result,
+                        const std::filesystem::path& map_yaml, const std::filesystem::path& trajectory) {
+  SEMNAV_CHECK(scans.size() == result.trajectory.size(), "one pose per scan");
+  std::vector<io::StampedPose3> poses;
+  poses.reserve(scans.size());
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    poses.push_back({scans[i].scan.header.stamp, Pose3::FromPose2(result.trajectory[i])});
+  }
+  const msg::OccupancyGrid grid = result.map.ToMessage();
+  const cv::Mat preview = io::MapSaverImage(grid);
+  std::filesystem::path png = map_yaml;
+  png.replace_extension(".png");
+  if (Status s = io::WriteTumTrajectory(trajectory, poses); !s.ok()) return s;
+  if (Status s = io::WriteMapServerMap(map_yaml, grid); !s.ok()) return s;
+  return WriteFileAtomically(png, [&preview](const std::filesystem::path& tmp) -> Status {
+    if (!cv::imwrite(tmp.string(), preview)) return MakeError(ErrorCode::kIoError, "cannot write PNG").WithFile(tmp.string());
+    return Status::Ok();
+  });
+}
+
+}  // namespace semnav::slam
