@@ -51,13 +51,6 @@ int Run(const Args& args) {
   if (!args.config.empty()) config = slam::ReadSlamConfig(args.config).ValueOrThrow();
   if (!args.mode.empty()) config.mode = slam::ParseSlamMode(args.mode).ValueOrThrow();
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<io::CarmenLaser> scans = io::LoadScans(args.log);
-  std::fprintf(stderr, "slam: %zu scans loaded, %.0f MB\n", scans.size(), CurrentRssMb());
-  if (scans.empty()) {
-    throw SemnavError(MakeError(ErrorCode::kInvalidArgument,
-                                "no laser scans with odometry (FLASER / ROBOTLASER1 lines): nothing to map")
-                          .WithFile(args.log));
-  }
   const auto progress = [&start](int done, int total) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double rate = done / std::max(elapsed, 1e-6);
@@ -65,8 +58,9 @@ int Run(const Args& args) {
                  (total - done) / rate, CurrentRssMb());
     if (done == total) std::fprintf(stderr, "\n");
   };
-  const slam::SlamRunResult result = slam::RunSlam(scans, config, progress);
-  slam::WriteSlamOutputs(scans, result, args.out, args.trajectory).ThrowIfError();
+  // Streamed: the log is read scan by scan, never held whole (peak memory).
+  const slam::SlamRunResult result = slam::RunSlamOnLog(args.log, config, progress);
+  slam::WriteSlamOutputs(result, args.out, args.trajectory).ThrowIfError();
   fmt::print("mode: {}\nscans: {}\nintegrated scans: {}\n{}\ncpu time: {:.2f} s\npeak memory: {:.1f} MB\n",
              slam::SlamModeName(config.mode), result.scans, result.integrated_scans, result.details, CpuSeconds(),
              PeakRssMb());

@@ -23,7 +23,8 @@ Status GraphSlamOptions::Validate() const {
         std::pair{loop_base_linear_window, "loop_base_linear_window"},
         std::pair{loop_base_angular_window, "loop_base_angular_window"},
         std::pair{intra_translation_weight, "intra_translation_weight"},
-        std::pair{loop_translation_weight, "loop_translation_weight"}}) {
+        std::pair{loop_translation_weight, "loop_translation_weight"},
+        std::pair{guessed_prior_scale, "guessed_prior_scale"}}) {
     if (Status s = positive(v, name); !s.ok()) return s;
   }
   if (scans_per_submap < 2) return MakeError(ErrorCode::kInvalidArgument, "must be >= 2").WithField("scans_per_submap");
@@ -52,9 +53,12 @@ GraphSlam::GraphSlam(const GraphSlamOptions& options) {
 GraphSlam::~GraphSlam() = default;
 
 Pose2 GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
-                                     GraphSlamStats* stats) {
+                                     bool guessed, GraphSlamStats* stats) {
   const internal::Submap& target = *submaps[static_cast<std::size_t>(active.front())].submap;
-  ScanMatchResult best = RefineScanMatch(target.field(), points, predicted, predicted, options.front_end);
+  RefineOptions weak = options.front_end;
+  weak.translation_weight *= options.guessed_prior_scale;
+  weak.rotation_weight *= options.guessed_prior_scale;
+  ScanMatchResult best = RefineScanMatch(target.field(), points, predicted, predicted, guessed ? weak : options.front_end);
   if (best.score >= options.rescue_score) return best.pose;
   // Poor fit: fast turn, wheel slip, or odometry that stalled and then jumped (MIT CSAIL's FLASER
   // poses do this). Branch-and-bound search of a wider window on the active submap, then refine
@@ -71,7 +75,7 @@ Pose2 GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points,
     spdlog::debug("slam: scan {}: front-end score {:.2f}, rescue search found nothing", scans.size(), best.score);
     return best.pose;
   }
-  const ScanMatchResult rescued = RefineScanMatch(target.field(), points, coarse->pose, coarse->pose, options.front_end);
+  const ScanMatchResult rescued = RefineScanMatch(target.field(), points, coarse->pose, coarse->pose, weak);
   spdlog::debug("slam: scan {}: front-end score {:.2f}, rescued {:.2f} (moved {:.2f} m, {:.1f} deg)", scans.size(),
                 best.score, rescued.score, (rescued.pose.translation() - predicted.translation()).norm(),
                 RadToDeg(WrapAngle(rescued.pose.theta() - predicted.theta())));
@@ -131,7 +135,7 @@ void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
     const bool stalled = odometry.isApprox(m.anchor_odometry, 1e-9);
     const Pose2 predicted =
         stalled ? m.last_local * m.last_increment : m.anchor_local * m.anchor_odometry.between(odometry);
-    record.local = points.size() >= 10 ? m.MatchFrontEnd(points, predicted, &stats_) : predicted;
+    record.local = points.size() >= 10 ? m.MatchFrontEnd(points, predicted, stalled, &stats_) : predicted;
     m.path_length += (record.local.translation() - m.last_local.translation()).norm();
     const Pose2 since_node = m.nodes.back().local.between(record.local);
     if (since_node.translation().norm() >= m.options.node_min_distance ||

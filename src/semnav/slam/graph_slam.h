@@ -35,7 +35,13 @@ struct GraphSlamOptions {
   double max_range = 30.0;         // m: returns beyond are not used (noisy at grazing angles)
   LikelihoodFieldOptions field;    // sigma / cut-off of the matching fields
   // Front end.
-  RefineOptions front_end;             // Gauss-Newton; prior weights towards the odometry prediction
+  // Gauss-Newton; prior weights towards the odometry prediction. The prior matters where the scan
+  // alone is degenerate (long corridors: nothing constrains the pose along them), so it is an order
+  // of magnitude above the generic RefineOptions default.
+  RefineOptions front_end{20, 1e-5, 20.0, 20.0};
+  // Prior weights are scaled by this when the prediction is only a guess: odometry that stalled
+  // (constant-velocity extrapolation) or the discrete pose of a rescue search.
+  double guessed_prior_scale = 0.1;
   double rescue_score = 0.5;           // below this mean field value the front end also runs a search
   double rescue_linear_window = 0.6;   // m, +- window of the rescue search
   double rescue_angular_window = 0.35; // rad
@@ -70,7 +76,7 @@ struct GraphSlamOptions {
   double loop_max_angular_window = 0.6;    // rad
   double loop_point_spacing = 0.1;         // m: points are thinned to this for the search
   int pyramid_levels = 5;
-  std::size_t pyramid_cache_bytes = std::size_t{24} << 20;
+  std::size_t pyramid_cache_bytes = std::size_t{12} << 20;
   // Output map.
   grid::OccupancyGridOptions map;
   grid::ScanInsertionOptions insertion;

@@ -1,6 +1,9 @@
 #include "semnav/slam/graph_slam.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "semnav/core/testing/shared_data.h"
 #include "semnav/io/carmen_log.h"
@@ -78,6 +81,34 @@ TEST(SlamRunner, ALogWithoutScansIsAClearError) {
   } catch (const SemnavError& e) {
     EXPECT_NE(std::string(e.what()).find("no laser scans"), std::string::npos) << e.what();
   }
+}
+
+TEST(SlamRunner, StreamedLogWithoutScansIsAnErrorNamingTheFile) {
+  semnav::testing::TemporaryDirectory dir;
+  const auto log = dir.path() / "odom_only.clf";
+  std::ofstream(log) << "PARAM robot_frontlaser_offset 0.0 nohost 0.0\n"
+                        "ODOM 0.0 0.0 0.0 0.0 0.0 0.0 1.0 nohost 1.0\n";
+  try {
+    RunSlamOnLog(log, SlamConfig{});
+    FAIL() << "expected an error";
+  } catch (const SemnavError& e) {
+    EXPECT_NE(std::string(e.what()).find(log.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no laser scans"), std::string::npos) << e.what();
+  }
+}
+
+// The CLI path: exit code 2, one `semnav: <file>: ...` line, and no output file written.
+TEST(SlamCommand, ALogWithoutScansIsAClearErrorAndWritesNothing) {
+  semnav::testing::TemporaryDirectory dir;
+  const auto log = dir.path() / "odom_only.clf";
+  std::ofstream(log) << "ODOM 0.0 0.0 0.0 0.0 0.0 0.0 1.0 nohost 1.0\n";
+  const auto result = semnav::testing::RunCommand(
+      fmt::format("'{}' slam '{}' --out '{}' --trajectory '{}'", semnav::testing::CliPath().string(), log.string(),
+                  (dir.path() / "map.yaml").string(), (dir.path() / "traj.txt").string()));
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_EQ(result.output.rfind("semnav: " + log.string() + ": no laser scans", 0), 0u) << result.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "map.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "traj.txt"));
 }
 
 TEST(Rbpf, IsDeterministicUnderASeed) {

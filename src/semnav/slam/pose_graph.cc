@@ -66,7 +66,7 @@ PoseGraphSummary PoseGraph::Optimize(const PoseGraphOptimizeOptions& options) {
   double lambda = 1e-6;
   for (int it = 0; it < options.max_iterations; ++it) {
     std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(edges_.size() * 36 + static_cast<std::size_t>(n));
+    triplets.reserve(edges_.size() * 21 + static_cast<std::size_t>(n));
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
     for (const PoseGraphEdge& e : edges_) {
       const Pose2& pa = pose(e.a);
@@ -88,10 +88,15 @@ PoseGraphSummary PoseGraph::Optimize(const PoseGraphOptimizeOptions& options) {
       const Eigen::Matrix3d blocks[2][2] = {{A.transpose() * omega * A, A.transpose() * omega * B},
                                             {B.transpose() * omega * A, B.transpose() * omega * B}};
       const int idx[2] = {3 * e.a, 3 * e.b};
+      // Only the lower triangle: SimplicialLDLT (UpLo = Lower) reads nothing else, and half the
+      // triplets halve the peak memory of the solve.
       for (int r = 0; r < 2; ++r) {
         for (int c = 0; c < 2; ++c) {
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) triplets.emplace_back(idx[r] + i, idx[c] + j, blocks[r][c](i, j));
+          for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+              if (idx[r] + i >= idx[c] + j) triplets.emplace_back(idx[r] + i, idx[c] + j, blocks[r][c](i, j));
+            }
+          }
         }
       }
       g.segment<3>(idx[0]) += A.transpose() * omega * err;

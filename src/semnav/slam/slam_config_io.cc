@@ -25,6 +25,7 @@ Table GraphTable(GraphSlamOptions* o) {
           {"front_end_translation_weight", Set(&o->front_end.translation_weight)},
           {"front_end_rotation_weight", Set(&o->front_end.rotation_weight)},
           {"front_end_max_iterations", Set(&o->front_end.max_iterations)},
+          {"guessed_prior_scale", Set(&o->guessed_prior_scale)},
           {"rescue_score", Set(&o->rescue_score)},
           {"rescue_linear_window", Set(&o->rescue_linear_window)},
           {"rescue_angular_window", Set(&o->rescue_angular_window)},

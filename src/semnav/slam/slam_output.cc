@@ -8,13 +8,13 @@
 
 namespace semnav::slam {
 
-Status WriteSlamOutputs(const std::vector<io::CarmenLaser>& scans, const SlamRunResult& result,
-                        const std::filesystem::path& map_yaml, const std::filesystem::path& trajectory) {
-  SEMNAV_CHECK(scans.size() == result.trajectory.size(), "one pose per scan");
+Status WriteSlamOutputs(const SlamRunResult& result, const std::filesystem::path& map_yaml,
+                        const std::filesystem::path& trajectory) {
+  SEMNAV_CHECK(result.stamps.size() == result.trajectory.size(), "one pose per scan");
   std::vector<io::StampedPose3> poses;
-  poses.reserve(scans.size());
-  for (std::size_t i = 0; i < scans.size(); ++i) {
-    poses.push_back({scans[i].scan.header.stamp, Pose3::FromPose2(result.trajectory[i])});
+  poses.reserve(result.stamps.size());
+  for (std::size_t i = 0; i < result.stamps.size(); ++i) {
+    poses.push_back({result.stamps[i], Pose3::FromPose2(result.trajectory[i])});
   }
   const msg::OccupancyGrid grid = result.map.ToMessage();
   const cv::Mat preview = io::MapSaverImage(grid);

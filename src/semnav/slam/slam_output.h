@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "semnav/io/carmen_log.h"
 #include "semnav/slam/slam_runner.h"
 
 namespace semnav::slam {
 
-Status WriteSlamOutputs(const std::vector<io::CarmenLaser>& scans, const SlamRunResult& result,
-                        const std::filesystem::path& map_yaml, const std::filesystem::path& trajectory);
+// The trajectory is stamped with result.stamps (one per pose).
+Status WriteSlamOutputs(const SlamRunResult& result, const std::filesystem::path& map_yaml,
+                        const std::filesystem::path& trajectory);
 
 }  // namespace semnav::slam

@@ -15,47 +15,85 @@ const char* SlamModeName(SlamMode mode) { return mode == SlamMode::kGraph ? "gra
 
 namespace {
 
+constexpr const char* kNoScans = "no laser scans with odometry (FLASER / ROBOTLASER1 lines): nothing to map";
+
+// Yields the next scan with odometry (pointer valid until the next call), or nullptr at the end.
+using ScanSource = std::function<const io::CarmenLaser*()>;
+
 template <typename Engine>
-void Feed(Engine& engine, const std::vector<io::CarmenLaser>& scans, const std::function<void(int, int)>& progress) {
-  const int total = static_cast<int>(scans.size());
-  for (int i = 0; i < total; ++i) {
-    const io::CarmenLaser& s = scans[static_cast<std::size_t>(i)];
-    engine.AddScan(s.scan, s.odom_pose);
-    if (progress && ((i + 1) % 500 == 0 || i + 1 == total)) progress(i + 1, total);
+void Feed(Engine& engine, const ScanSource& next, int total, const std::function<void(int, int)>& progress,
+          SlamRunResult* result) {
+  int done = 0;
+  while (const io::CarmenLaser* s = next()) {
+    engine.AddScan(s->scan, s->odom_pose);
+    result->stamps.push_back(s->scan.header.stamp);
+    ++done;
+    if (progress && (done % 500 == 0 || done == total)) progress(done, total);
   }
   engine.Finish();
+  result->scans = done;
+  result->trajectory = engine.Trajectory();
+  result->map = engine.BuildMap();
 }
 
-}  // namespace
-
-SlamRunResult RunSlam(const std::vector<io::CarmenLaser>& scans, const SlamConfig& config,
-                      const std::function<void(int, int)>& progress) {
-  if (scans.empty()) {
-    throw SemnavError(MakeError(ErrorCode::kInvalidArgument,
-                                "the log has no laser scans with odometry (FLASER / ROBOTLASER1 lines): nothing to map"));
-  }
+SlamRunResult Run(const ScanSource& next, int total, const SlamConfig& config,
+                  const std::function<void(int, int)>& progress) {
   SlamRunResult result;
-  result.scans = static_cast<int>(scans.size());
+  result.stamps.reserve(static_cast<std::size_t>(total));
   if (config.mode == SlamMode::kGraph) {
     GraphSlam slam(config.graph);
-    Feed(slam, scans, progress);
-    result.trajectory = slam.Trajectory();
-    result.map = slam.BuildMap();
+    Feed(slam, next, total, progress, &result);
     const GraphSlamStats& s = slam.stats();
     result.integrated_scans = s.nodes;
     result.details = fmt::format("submaps {}, loop closures {} of {} searches, front-end rescues {}, optimisations {}, submap memory {} MB",
                                  s.submaps, s.loop_closures, s.loop_searches, s.rescues, s.optimizations, s.submap_bytes >> 20);
   } else {
     Rbpf slam(config.rbpf);
-    Feed(slam, scans, progress);
-    result.trajectory = slam.Trajectory();
-    result.map = slam.BuildMap();
+    Feed(slam, next, total, progress, &result);
     const RbpfStats& s = slam.stats();
     result.integrated_scans = s.updates;
     result.details = fmt::format("particles {}, resamplings {}, map tiles {} ({} MB)", s.particles, s.resamplings,
                                  s.live_tiles, s.tile_bytes >> 20);
   }
   return result;
+}
+
+bool IsScanWithOdometry(const io::CarmenRecord& record) {
+  return record.type == io::CarmenRecordType::kLaser && record.laser.has_pose;
+}
+
+}  // namespace
+
+SlamRunResult RunSlam(const std::vector<io::CarmenLaser>& scans, const SlamConfig& config,
+                      const std::function<void(int, int)>& progress) {
+  if (scans.empty()) throw SemnavError(MakeError(ErrorCode::kInvalidArgument, std::string("the log has ") + kNoScans));
+  std::size_t i = 0;
+  const ScanSource next = [&scans, &i]() -> const io::CarmenLaser* { return i < scans.size() ? &scans[i++] : nullptr; };
+  return Run(next, static_cast<int>(scans.size()), config, progress);
+}
+
+SlamRunResult RunSlamOnLog(const std::filesystem::path& log, const SlamConfig& config,
+                           const std::function<void(int, int)>& progress) {
+  int total = 0;
+  io::CarmenRecord record;
+  double range_max = 0.0;
+  {
+    io::CarmenReader counter(log);
+    range_max = counter.flaser_range_max();
+    while (counter.Next(&record)) total += IsScanWithOdometry(record) ? 1 : 0;
+  }
+  if (total == 0) throw SemnavError(MakeError(ErrorCode::kInvalidArgument, kNoScans).WithFile(log.string()));
+  // The main pass reuses the sensor maximum found by the first reader (no third pass over the file).
+  io::CarmenReaderOptions options;
+  if (range_max > 0.0) options.flaser_range_max = range_max;
+  io::CarmenReader reader(log, options);
+  const ScanSource next = [&reader, &record]() -> const io::CarmenLaser* {
+    while (reader.Next(&record)) {
+      if (IsScanWithOdometry(record)) return &record.laser;
+    }
+    return nullptr;
+  };
+  return Run(next, total, config, progress);
 }
 
 }  // namespace semnav::slam

@@ -2,6 +2,7 @@
 
 // Runs a SLAM mode over the scans of a log: the engine behind `semnav slam` and the benchmark.
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,6 +30,7 @@ struct SlamConfig {
 
 struct SlamRunResult {
   std::vector<Pose2> trajectory;  // T_map_base_link of every scan, in input order
+  std::vector<Time> stamps;       // the scans' header stamps (ipc_timestamp), same order
   grid::OccupancyGrid map{grid::OccupancyGridOptions{}};
   int scans = 0;
   int integrated_scans = 0;       // nodes (graph) / filter updates (rbpf)
@@ -38,5 +40,11 @@ struct SlamRunResult {
 // `progress(done, total)` is called every few hundred scans. Throws SemnavError when `scans` is empty.
 SlamRunResult RunSlam(const std::vector<io::CarmenLaser>& scans, const SlamConfig& config,
                       const std::function<void(int, int)>& progress = {});
+
+// The same over a CARMEN log, streamed: scans are read one at a time (a counting pass first gives
+// the total for the progress), so the log is never held in memory. Throws SemnavError naming the
+// file when it has no laser scans with odometry.
+SlamRunResult RunSlamOnLog(const std::filesystem::path& log, const SlamConfig& config,
+                           const std::function<void(int, int)>& progress = {});
 
 }  // namespace semnav::slam

@@ -55,7 +55,9 @@ struct GraphSlam::Impl {
   int closures_since_optimization = 0;
   std::uint64_t use_clock = 0;
 
-  Pose2 MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, GraphSlamStats* stats);
+  // `guessed`: the prediction is a constant-velocity guess (stalled odometry), so its prior is weak.
+  Pose2 MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, bool guessed,
+                      GraphSlamStats* stats);
   void AddNode(const msg::LaserScan& scan, const Pose2& local, GraphSlamStats* stats);
   void SearchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, GraphSlamStats* stats);
   void Optimize(int iterations, GraphSlamStats* stats);
