@@ -10,11 +10,24 @@ option(SEMNAV_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(SEMNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SEMNAV_BUILD_TESTS "Build the *_test.cc unit tests" ON)
 option(SEMNAV_BUILD_BENCHMARKS "Build the benchmarks/ programs" ON)
+# Why unity batches: most of a translation unit's compile time here is instantiating the same Eigen,
+# fmt, nlohmann-json and std templates again; a batch of 8 files does that once (measured: one nav
+# batch 13 s CPU against 44 s for its 8 files apart). Code must therefore not reuse a name from an
+# anonymous namespace within a module; a collision is a compile error, never silent.
+option(SEMNAV_UNITY "Compile the library and the CLI in unity batches" ON)
+set(SEMNAV_UNITY_BATCH 8)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# lld links the ~70 executables several times faster than GNU ld (Debian package lld).
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" SEMNAV_HAVE_LLD)
+if(SEMNAV_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
 endif()
 
 include(cmake/SemnavDependencies.cmake)
@@ -46,6 +59,7 @@ target_include_directories(semnav PUBLIC
   "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(semnav PUBLIC ${SEMNAV_DEPENDENCIES})
 semnav_set_warnings(semnav)
+set_target_properties(semnav PROPERTIES UNITY_BUILD ${SEMNAV_UNITY} UNITY_BUILD_BATCH_SIZE ${SEMNAV_UNITY_BATCH})
 
 # --- the CLI: apps/semnav/main.cc + one *_command.cc per subcommand -----------------------------
 file(GLOB SEMNAV_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/semnav/*.cc")
@@ -53,6 +67,7 @@ add_executable(semnav_cli ${SEMNAV_APP_SOURCES})
 set_target_properties(semnav_cli PROPERTIES OUTPUT_NAME semnav)
 target_link_libraries(semnav_cli PRIVATE semnav CLI11::CLI11)
 semnav_set_warnings(semnav_cli)
+set_target_properties(semnav_cli PROPERTIES UNITY_BUILD ${SEMNAV_UNITY} UNITY_BUILD_BATCH_SIZE ${SEMNAV_UNITY_BATCH})
 
 if(SEMNAV_BUILD_TESTS)
   enable_testing()

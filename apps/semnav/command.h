@@ -33,4 +33,4 @@ struct CommandRegistrar {
 #define SEMNAV_CONCAT_INNER(a, b) a##b
 #define SEMNAV_CONCAT(a, b) SEMNAV_CONCAT_INNER(a, b)
 #define SEMNAV_COMMAND(...) \
-  static const ::semnav::cli::CommandRegistrar SEMNAV_CONCAT(semnav_command_registrar_, __LINE__){__VA_ARGS__}
+  static const ::semnav::cli::CommandRegistrar SEMNAV_CONCAT(semnav_command_registrar_, __COUNTER__){__VA_ARGS__}

@@ -31,14 +31,6 @@ struct DetectArgs {
   std::vector<std::string> classes;
 };
 
-template <typename T>
-T OrThrow(Result<T> r) {
-  if (!r.ok()) throw SemnavError(r.error());
-  return std::move(r).value();
-}
-
-void OrThrow(const Status& s) { s.ThrowIfError(); }
-
 DetectorOptions MakeOptions(int threads, double score, double nms, const std::vector<std::string>& classes) {
   DetectorOptions o;
   o.num_threads = threads;
@@ -65,9 +57,9 @@ void DetectOne(Detector& detector, const ImageInput& input, const DetectArgs& ar
                RunOutputs* run) {
   msg::Image message;
   message.encoding = "bgr8";
-  message.data = OrThrow(ReadImage(input.path));
+  message.data = ReadImage(input.path).ValueOrThrow();
   if (input.stamp) message.header.stamp = *input.stamp;
-  const DetectionFrame frame = OrThrow(detector.Detect(message));
+  const DetectionFrame frame = detector.Detect(message).ValueOrThrow();
   run->summary.Add(frame.timing);
   run->detections += frame.detections.size();
   run->json.push_back(DetectionFrameToJson(input.path.string(), frame));
@@ -89,9 +81,9 @@ void DetectOne(Detector& detector, const ImageInput& input, const DetectArgs& ar
 }
 
 int RunDetect(const DetectArgs& args) {
-  auto detector = OrThrow(LoadDetector(args.model, MakeOptions(args.threads, args.score_threshold,
-                                                                args.nms_threshold, args.classes)));
-  const auto inputs = OrThrow(ListImageInputs(args.input));
+  auto detector = LoadDetector(args.model, MakeOptions(args.threads, args.score_threshold,
+                                                                args.nms_threshold, args.classes)).ValueOrThrow();
+  const auto inputs = ListImageInputs(args.input).ValueOrThrow();
   const bool single = inputs.size() == 1;
   const bool out_is_file = !args.out.empty() && single && IsImageFile(args.out) && !fs::is_directory(args.out);
   RunOutputs run;
@@ -102,9 +94,9 @@ int RunDetect(const DetectArgs& args) {
     }
   }
   for (const Annotated& a : run.annotated) {
-    OrThrow(WriteFileAtomically(a.path, std::string_view(reinterpret_cast<const char*>(a.bytes.data()), a.bytes.size())));
+    WriteFileAtomically(a.path, std::string_view(reinterpret_cast<const char*>(a.bytes.data()), a.bytes.size())).ThrowIfError();
   }
-  if (!args.json.empty()) OrThrow(WriteFileAtomically(args.json, (single ? run.json[0] : run.json).dump(1) + "\n"));
+  if (!args.json.empty()) WriteFileAtomically(args.json, (single ? run.json[0] : run.json).dump(1) + "\n").ThrowIfError();
   fmt::print("semnav detect: {}: {} detection(s); {}\n", detector->card().name, run.detections, run.summary.OneLine());
   return kExitOk;
 }

@@ -32,15 +32,9 @@ struct EvalArgs {
   double iou = 0.5;
 };
 
-template <typename T>
-T OrThrow(Result<T> r) {
-  if (!r.ok()) throw SemnavError(r.error());
-  return std::move(r).value();
-}
-
 // labels/classes.txt names the label ids when present; otherwise they are COCO-80 ids.
 std::vector<std::string> LabelClassNames(const fs::path& labels) {
-  if (fs::is_regular_file(labels / "classes.txt")) return OrThrow(ReadClassNames(labels / "classes.txt"));
+  if (fs::is_regular_file(labels / "classes.txt")) return ReadClassNames(labels / "classes.txt").ValueOrThrow();
   std::vector<std::string> names;
   for (std::string_view n : CocoClassNames()) names.emplace_back(n);
   return names;
@@ -65,7 +59,7 @@ int RunEval(const EvalArgs& args) {
   DetectorOptions options;
   options.num_threads = args.threads;
   if (!std::isnan(args.score_threshold)) options.score_threshold = static_cast<float>(args.score_threshold);
-  auto detector = OrThrow(LoadDetector(args.model, options));
+  auto detector = LoadDetector(args.model, options).ValueOrThrow();
   const std::vector<std::string> label_names = LabelClassNames(args.labels);
   DetectionEvaluatorOptions eval_options;
   eval_options.iou_threshold = static_cast<float>(args.iou);
@@ -73,15 +67,15 @@ int RunEval(const EvalArgs& args) {
   DetectionEvaluator evaluator(eval_options);
   LatencySummary latency;
   int unlabelled = 0;
-  for (const ImageInput& input : OrThrow(ListImageInputs(args.images))) {
+  for (const ImageInput& input : ListImageInputs(args.images).ValueOrThrow()) {
     const fs::path label = fs::path(args.labels) / (input.path.stem().string() + ".txt");
     if (!fs::is_regular_file(label)) {
       ++unlabelled;
       continue;
     }
-    const cv::Mat image = OrThrow(ReadImage(input.path));
-    const auto truth = OrThrow(ReadYoloLabelFile(label, image.cols, image.rows, label_names));
-    const DetectionFrame frame = OrThrow(detector->Detect(image));
+    const cv::Mat image = ReadImage(input.path).ValueOrThrow();
+    const auto truth = ReadYoloLabelFile(label, image.cols, image.rows, label_names).ValueOrThrow();
+    const DetectionFrame frame = detector->Detect(image).ValueOrThrow();
     latency.Add(frame.timing);
     evaluator.AddImage(frame.detections, truth);
   }

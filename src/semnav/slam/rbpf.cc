@@ -10,7 +10,9 @@
 #include "semnav/slam/scan_points.h"
 
 namespace semnav::slam {
-namespace {
+// Named (not anonymous) because Rbpf::Impl below holds these types: GCC's -Wsubobject-linkage
+// objects to that once the file is compiled as part of a unity batch.
+namespace rbpf_internal {
 
 // One step of a particle's trajectory; steps are shared between particles after resampling.
 struct TrajectoryStep {
@@ -26,7 +28,9 @@ struct Particle {
   std::shared_ptr<const TrajectoryStep> trajectory;
 };
 
-}  // namespace
+}  // namespace rbpf_internal
+using rbpf_internal::Particle;
+using rbpf_internal::TrajectoryStep;
 
 Status RbpfOptions::Validate() const {
   if (particles < 1) return MakeError(ErrorCode::kInvalidArgument, "must be >= 1").WithField("particles");
