@@ -126,6 +126,7 @@ void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const Pose2& local, Gr
 
 void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
   Impl& m = *impl_;
+  SEMNAV_CHECK(!m.finished, "GraphSlam::AddScan after Finish()");
   const std::vector<Eigen::Vector2d> points = ScanPoints(scan, m.options.max_range);
   Impl::ScanRecord record;
   if (m.nodes.empty()) {
@@ -135,7 +136,9 @@ void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
     const bool stalled = odometry.isApprox(m.anchor_odometry, 1e-9);
     const Pose2 predicted =
         stalled ? m.last_local * m.last_increment : m.anchor_local * m.anchor_odometry.between(odometry);
-    record.local = points.size() >= 10 ? m.MatchFrontEnd(points, predicted, stalled, &stats_) : predicted;
+    const std::vector<Eigen::Vector2d> matched =
+        m.options.front_end_point_spacing > 0.0 ? ThinPoints(points, m.options.front_end_point_spacing) : points;
+    record.local = matched.size() >= 10 ? m.MatchFrontEnd(matched, predicted, stalled, &stats_) : predicted;
     m.path_length += (record.local.translation() - m.last_local.translation()).norm();
     const Pose2 since_node = m.nodes.back().local.between(record.local);
     if (since_node.translation().norm() >= m.options.node_min_distance ||
@@ -160,11 +163,17 @@ void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
 }
 
 void GraphSlam::Finish() {
+  stats_.submap_bytes = 0;
+  for (const auto& entry : impl_->submaps) stats_.submap_bytes += entry.submap->MemoryBytes();
+  // The final optimisation, Trajectory() and BuildMap() need only the nodes and the graph: free the
+  // fields and pyramids first (the end of the run was where the peak memory was).
+  impl_->finished = true;
+  impl_->active.clear();
+  impl_->submaps.clear();
+  impl_->submaps.shrink_to_fit();
   if (impl_->closures_since_optimization > 0 || stats_.optimizations == 0) {
     impl_->Optimize(impl_->options.final_optimize_iterations, &stats_);
   }
-  stats_.submap_bytes = 0;
-  for (const auto& entry : impl_->submaps) stats_.submap_bytes += entry.submap->MemoryBytes();
 }
 
 std::vector<Pose2> GraphSlam::Trajectory() const {

@@ -42,6 +42,9 @@ struct GraphSlamOptions {
   // Prior weights are scaled by this when the prediction is only a guess: odometry that stalled
   // (constant-velocity extrapolation) or the discrete pose of a rescue search.
   double guessed_prior_scale = 0.1;
+  // Scan points closer than this to the previously kept one are dropped before front-end matching
+  // (evens out the dense near-range returns); 0 keeps all.
+  double front_end_point_spacing = 0.0;  // m
   double rescue_score = 0.5;           // below this mean field value the front end also runs a search
   double rescue_linear_window = 0.6;   // m, +- window of the rescue search
   double rescue_angular_window = 0.35; // rad
@@ -55,6 +58,9 @@ struct GraphSlamOptions {
   double loop_translation_weight = 1e4;
   double loop_rotation_weight = 1e4;
   double loop_huber_delta = 3.0;      // Mahalanobis norm where the Huber kernel turns linear
+  // Loop-closure information shaped by the scan matcher's covariance (scaled to the weights above),
+  // instead of the fixed diagonal of the weights.
+  bool loop_information_from_covariance = true;
   int optimize_every_n_nodes = 100;
   int optimize_iterations = 3;
   int final_optimize_iterations = 20;
@@ -104,7 +110,8 @@ class GraphSlam {
 
   // Processes one scan with its raw odometry pose T_odom_base_link (laser at the robot centre).
   void AddScan(const msg::LaserScan& scan, const Pose2& odometry);
-  // Runs the final optimisation; call once after the last scan.
+  // Runs the final optimisation and frees the submaps; call once after the last scan (afterwards
+  // only Trajectory(), BuildMap() and stats() are valid).
   void Finish();
 
   // T_map_base_link of every scan added, in order.

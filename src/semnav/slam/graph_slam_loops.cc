@@ -3,10 +3,39 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "semnav/slam/internal/graph_slam_impl.h"
 #include "semnav/slam/scan_points.h"
 
 namespace semnav::slam {
+namespace {
+
+// Information matrix of a loop closure from the scan matcher's covariance (Gauss-Newton
+// sigma^2 (J^T J)^-1 at the optimum, scan_matcher.h). Its shape says what the scan constrains: in a
+// corridor the direction along it is weak, and a closure must not pin it. Its scale is overconfident
+// (errors of neighbouring beams are correlated, and the map is not the truth), so it is normalised: the
+// best constrained translation direction gets loop_translation_weight and rotation is capped at
+// loop_rotation_weight; a floor of 1% keeps the matrix well conditioned.
+Eigen::Matrix3d LoopInformation(const Eigen::Matrix3d& covariance, const GraphSlamOptions& o) {
+  const Eigen::Matrix3d fixed =
+      Eigen::Vector3d(o.loop_translation_weight, o.loop_translation_weight, o.loop_rotation_weight).asDiagonal();
+  if (!o.loop_information_from_covariance || !covariance.allFinite()) return fixed;
+  Eigen::Matrix3d info = covariance.inverse();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> translation(info.topLeftCorner<2, 2>());
+  const double top = translation.eigenvalues().maxCoeff();
+  if (!(top > 0.0) || !info.allFinite()) return fixed;
+  info *= o.loop_translation_weight / top;
+  if (info(2, 2) > o.loop_rotation_weight) {
+    const double s = std::sqrt(o.loop_rotation_weight / info(2, 2));  // D info D, D = diag(1, 1, s): stays SPD
+    info.row(2) *= s;
+    info.col(2) *= s;
+  }
+  info += 0.01 * fixed;
+  return info;
+}
+
+}  // namespace
 
 void GraphSlam::Impl::SearchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, GraphSlamStats* stats) {
   if (points.size() < 20) return;
@@ -52,9 +81,7 @@ void GraphSlam::Impl::SearchLoopClosures(int node, const std::vector<Eigen::Vect
     RefineOptions refine = options.front_end;
     const ScanMatchResult refined = RefineScanMatch(entry.submap->field(), points, match->pose, std::nullopt, refine);
     if (refined.score < options.loop_refined_min_score) continue;
-    const Eigen::Matrix3d info =
-        Eigen::Vector3d(options.loop_translation_weight, options.loop_translation_weight, options.loop_rotation_weight)
-            .asDiagonal();
+    const Eigen::Matrix3d info = LoopInformation(refined.covariance, options);
     graph.AddEdge({entry.vertex, nodes[static_cast<std::size_t>(node)].vertex,
                    entry.submap->anchor().between(refined.pose), info, options.loop_huber_delta});
     ++stats->loop_closures;

@@ -54,6 +54,7 @@ struct GraphSlam::Impl {
   int nodes_since_optimization = 0;
   int closures_since_optimization = 0;
   std::uint64_t use_clock = 0;
+  bool finished = false;  // Finish() ran: the submaps are freed
 
   // `guessed`: the prediction is a constant-velocity guess (stalled odometry), so its prior is weak.
   Pose2 MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, bool guessed,
