@@ -14,6 +14,8 @@ namespace semnav::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitUsage = 1;
 inline constexpr int kExitBadInput = 2;
+// The run completed and wrote its report, but a check it reports on failed (`semnav demo`).
+inline constexpr int kExitCheckFailed = 3;
 
 struct CommandSpec {
   std::string name;

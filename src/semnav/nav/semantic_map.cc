@@ -2,9 +2,8 @@
 
 #include <cmath>
 
-#include "semnav/io/map_server.h"
 #include "semnav/nav/rooms_json.h"
-#include "semnav/objects/objects_json.h"
+#include "semnav/objects/semantic_map_bundle.h"
 
 namespace semnav::nav {
 
@@ -22,15 +21,14 @@ Result<SemanticMap> LoadSemanticMap(const std::filesystem::path& bundle) {
     return MakeError(ErrorCode::kNotFound, "not a semantic map bundle folder (map.yaml + objects.json)")
         .WithFile(bundle.string());
   }
-  auto map_file = io::ReadMapServerMap(bundle / "map.yaml");
-  if (!map_file.ok()) return map_file.error();
-  auto grid = grid::OccupancyGrid::FromMessage(map_file->grid, grid::OccupancyGridOptions{});
+  // map.yaml + objects.json are the objects module's bundle (read by its loader); rooms.json is nav's.
+  auto file = objects::ReadSemanticMapBundle(bundle);
+  if (!file.ok()) return file.error();
+  auto grid = grid::OccupancyGrid::FromMessage(file->grid, grid::OccupancyGridOptions{});
   if (!grid.ok()) return Error(grid.error()).WithFile((bundle / "map.yaml").string());
-  auto objects_file = objects::ReadObjectsJson(bundle / "objects.json");
-  if (!objects_file.ok()) return objects_file.error();
   SemanticMap map;
   map.grid = std::move(grid).value();
-  map.objects = std::move(objects_file->objects);
+  map.objects = std::move(file->objects.objects);
   if (std::filesystem::exists(bundle / kRoomsFileName)) {
     auto rooms = ReadRoomsJson(bundle / kRoomsFileName);
     if (!rooms.ok()) return rooms.error();

@@ -101,18 +101,16 @@ Status DatasetWriter::AddFrame(const std::string& camera, const CameraSpec& spec
   const bool has_depth = frame.depth_m != nullptr;
   if (frame.bgr) {
     if (Status s = WriteImage(root_ / camera / rgb_name, *frame.bgr); !s.ok()) return s;
-    if (has_depth) {
-      if (Status s = WriteImage(root_ / camera / depth_name, TumDepth(*frame.depth_m)); !s.ok()) return s;
-    }
   }
-  text.has_depth = has_depth;
-  if (frame.bgr) {  // the TUM lists name only files that exist
-    text.rgb += stamp + " " + rgb_name + "\n";
-    if (has_depth) {
-      text.depth += stamp + " " + depth_name + "\n";
-      text.associations += stamp + " " + rgb_name + " " + stamp + " " + depth_name + "\n";
-    }
+  if (has_depth) {
+    if (Status s = WriteImage(root_ / camera / depth_name, TumDepth(*frame.depth_m)); !s.ok()) return s;
   }
+  // A camera has depth when any frame wrote some (a light run writes depth only for some frames).
+  text.has_depth = text.has_depth || has_depth;
+  // The TUM lists name only files that exist.
+  if (frame.bgr) text.rgb += stamp + " " + rgb_name + "\n";
+  if (has_depth) text.depth += stamp + " " + depth_name + "\n";
+  if (frame.bgr && has_depth) text.associations += stamp + " " + rgb_name + " " + stamp + " " + depth_name + "\n";
   text.groundtruth.push_back({frame.stamp, frame.T_world_camera});
   const std::string detections_name = "detections/" + camera + "/" + stamp + ".json";
   const json detections = DetectionsJson(camera + "/" + rgb_name, frame.stamp, frame.detections);
@@ -120,7 +118,7 @@ Status DatasetWriter::AddFrame(const std::string& camera, const CameraSpec& spec
   json entry = {{"stamp", frame.stamp.seconds()},
                 {"stamp_ns", frame.stamp.nanoseconds()},
                 {"rgb", frame.bgr ? json(camera + "/" + rgb_name) : json(nullptr)},
-                {"depth", frame.bgr && has_depth ? json(camera + "/" + depth_name) : json(nullptr)},
+                {"depth", has_depth ? json(camera + "/" + depth_name) : json(nullptr)},
                 {"detections", detections_name},
                 {"T_world_base", PoseJson(frame.T_world_base)},
                 {"odometry", PoseJson(frame.odometry)},

@@ -66,7 +66,8 @@ nlohmann::json SummaryJson(const SimulationSummary& s, const SimulatorOptions& o
   return {{"seed", o.seed}, {"simulated_seconds", s.simulated_seconds}, {"distance_m", s.distance_m},
           {"route_completed", s.route_completed}, {"scans", s.scans}, {"odometry_messages", s.odometry_messages},
           {"rgbd_frames", s.rgbd_frames}, {"mono_frames", s.mono_frames}, {"detections", s.detections},
-          {"final_odometry_error_m", s.final_odometry_error_m}, {"images", o.write_images}};
+          {"final_odometry_error_m", s.final_odometry_error_m}, {"images", o.write_images}, {"rgb", o.write_images && o.write_rgb},
+          {"depth_only_with_detections", o.depth_only_with_detections}};
 }
 
 }  // namespace
@@ -167,20 +168,23 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
       frame.T_world_camera = Pose3::FromPose2(truth) * rig.spec->T_base_camera;
       frame.angular_speed = twist.w;
       RenderOutput& render = rig.render;
-      scene.Render(rig.camera, frame.T_world_camera, options.write_images, options.render_far, render);
-      if (rig.depth && options.write_images) {
-        ApplyDepthNoise(options.depth, rig.spec->min_depth, rig.spec->max_depth, render.depth, depth_rng);
-      }
+      const bool colour = options.write_images && options.write_rgb;
+      scene.Render(rig.camera, frame.T_world_camera, colour, options.render_far, render);
       summary.render_seconds += Seconds(t0);
       t0 = Clock::now();
+      // The detector reads the ideal render (ids), never the depth noise, so drawing the noise after
+      // it changes nothing and lets frames whose depth is not written skip it.
       frame.detections = detector.Detect(scene, rig.camera, frame.T_world_camera, render, twist.w, stamp, detect_rng);
       summary.detections += static_cast<int>(frame.detections.size());
       summary.detect_seconds += Seconds(t0);
       t0 = Clock::now();
-      if (options.write_images) {
-        frame.bgr = &render.bgr;
-        if (rig.depth) frame.depth_m = &render.depth;
+      const bool write_depth = rig.depth && options.write_images &&
+                               (!options.depth_only_with_detections || !frame.detections.empty());
+      if (write_depth) {
+        ApplyDepthNoise(options.depth, rig.spec->min_depth, rig.spec->max_depth, render.depth, depth_rng);
+        frame.depth_m = &render.depth;
       }
+      if (colour) frame.bgr = &render.bgr;
       if (Status s = writer.AddFrame(rig.name, *rig.spec, frame); !s.ok()) {
         std::filesystem::remove_all(staging, ec);
         return s.error();

@@ -28,6 +28,10 @@ struct SimulatorOptions {
   double step = 0.01;                // s, physics / encoder step
   double odometry_rate = 10.0;       // Hz: ODOM, WHEELTICKS and TRUEPOS lines
   bool write_images = true;          // false: no PNGs (detections, poses and logs are still written)
+  // Lighter runs for consumers that read only depth and detections (the demo). Noisy 16-bit depth
+  // PNGs compress poorly and writing them dominates a full run, so these cut most of its time:
+  bool write_rgb = true;             // false: colour is neither rendered nor written (depth still is)
+  bool depth_only_with_detections = false;  // true: a depth PNG only for frames with >= 1 detection
   bool rgbd = true;                  // simulate the RGB-D camera (if the world enables it)
   bool mono = true;                  // simulate the monocular camera (if the world enables it)
   double render_far = 40.0;          // m: farthest surface the cameras render

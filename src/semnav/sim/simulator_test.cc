@@ -8,6 +8,7 @@
 
 #include "semnav/core/atomic_file.h"
 #include "semnav/core/testing/shared_data.h"
+#include "semnav/sim/dataset.h"
 #include "semnav/sim/world_io.h"
 
 namespace semnav::sim {
@@ -73,6 +74,40 @@ TEST(SimulatorTest, OdometryWithoutErrorsFollowsTheTruth) {
   Result<SimulationSummary> drifting = Simulate(world, "", options, tmp.path() / "out2");
   ASSERT_TRUE(drifting.ok());
   EXPECT_GT(drifting->final_odometry_error_m, s->final_odometry_error_m);
+}
+
+TEST(SimulatorTest, LightRunWritesDepthOnlyWhereThereAreDetections) {
+  const World world = LoadBuiltinWorld().ValueOrThrow();
+  testing::TemporaryDirectory tmp;
+  SimulatorOptions full = ShortRun(5);
+  full.mono = false;
+  SimulatorOptions light = full;
+  light.write_rgb = false;
+  light.depth_only_with_detections = true;
+  ASSERT_TRUE(Simulate(world, "", full, tmp.path() / "full").ok());
+  ASSERT_TRUE(Simulate(world, "", light, tmp.path() / "light").ok());
+  const Dataset a = LoadDataset(tmp.path() / "full").ValueOrThrow();
+  const Dataset b = LoadDataset(tmp.path() / "light").ValueOrThrow();
+  const DatasetCamera& ca = *a.camera("rgbd");
+  const DatasetCamera& cb = *b.camera("rgbd");
+  ASSERT_EQ(ca.frames.size(), cb.frames.size());
+  EXPECT_TRUE(cb.has_depth);
+  int with_depth = 0, without_depth = 0;
+  for (std::size_t i = 0; i < cb.frames.size(); ++i) {
+    EXPECT_TRUE(cb.frames[i].rgb.empty());
+    // The same detections (the detector never reads the depth noise or the colours).
+    EXPECT_EQ(ReadFile(ca.frames[i].detections).value(), ReadFile(cb.frames[i].detections).value());
+    const bool detections = !LoadDetections(cb.frames[i].detections).ValueOrThrow().empty();
+    EXPECT_EQ(!cb.frames[i].depth.empty(), detections) << "frame " << i;
+    (detections ? with_depth : without_depth)++;
+    if (detections) {
+      EXPECT_TRUE(fs::exists(cb.frames[i].depth));
+    }
+  }
+  EXPECT_GT(with_depth, 0);
+  EXPECT_GT(without_depth, 0);  // the option must have left some depth out
+  EXPECT_FALSE(fs::exists(tmp.path() / "light" / "rgbd" / "rgb"));
+  EXPECT_EQ(ReadFile(tmp.path() / "full" / "log.clf").value(), ReadFile(tmp.path() / "light" / "log.clf").value());
 }
 
 TEST(SimulatorTest, RefusesToReplaceAForeignFolder) {

@@ -12,6 +12,7 @@
 #include "semnav/grid/occupancy_grid.h"
 #include "semnav/nav/navigator.h"
 #include "semnav/nav/rooms.h"
+#include "semnav/nav/rooms_json.h"
 #include "semnav/objects/evaluation.h"
 #include "semnav/objects/mapped_object.h"
 #include "semnav/sim/dataset.h"

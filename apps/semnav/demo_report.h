@@ -47,9 +47,15 @@ std::string FormatReport(std::uint64_t seed, const sim::SimulationSummary& simul
                          const MappingStage& mapping, const objects::Evaluation& evaluation,
                          const std::vector<CommandOutcome>& outcomes, const Timings& timings, double psi);
 
+// report.json: the same figures for programs (and the end-to-end test), with every command's
+// navigation JSON (nav::NavigationToJson) and T_world_map, so goals can be checked in the world.
+std::string FormatReportJson(std::uint64_t seed, const sim::SimulationSummary& simulation, const SlamStage& slam,
+                             const MappingStage& mapping, const objects::Evaluation& evaluation,
+                             const std::vector<CommandOutcome>& outcomes, const Timings& timings, double psi);
+
 // A few lines for the terminal.
 std::string FormatSummary(const SlamStage& slam, const objects::Evaluation& evaluation,
                           const std::vector<CommandOutcome>& outcomes, const Timings& timings,
-                          const std::filesystem::path& out);
+                          const std::filesystem::path& out, double psi);
 
 }  // namespace semnav::cli::demo
