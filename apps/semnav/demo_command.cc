@@ -70,35 +70,39 @@ demo::CommandOutcome AnswerCommand(const std::string& command, int index, const 
   }
   outcome.result = *result;
   // The named object's true footprint: the nearest ground-truth object of the chosen class within 1 m
-  // of the mapped one (a false positive has none: infinite distance, a failed command).
-  outcome.goal_to_object_m = std::numeric_limits<double>::infinity();
+  // of the mapped one (a false positive has none: infinite distance, a failed command). A room: its
+  // true outline. Measured from the goal and, after driving, from where the robot really ended.
+  outcome.drive = demo::DrivePath(context.drive, context.true_start, context.estimated_start, result->path,
+                                  static_cast<std::uint64_t>(index + 1));
+  const Eigen::Vector2d end = context.T_world_map.inverse() * outcome.drive.final_truth.translation();
+  outcome.goal_to_object_m = outcome.end_to_object_m = std::numeric_limits<double>::infinity();
   if (result->target.is_room) {
-    // The named room's true outline (0 when the goal is inside it).
     for (const sim::Room& room : context.world->rooms) {
       if (room.number != result->target.room) continue;
       std::vector<Eigen::Vector2d> outline;
       for (const auto& p : room.polygon) outline.push_back(context.T_world_map.inverse() * p);
       outcome.goal_to_object_m = nav::DistanceToPolygon(outline, result->goal.translation());
+      outcome.end_to_object_m = nav::DistanceToPolygon(outline, end);
     }
   } else {
     for (const auto& truth : context.ground_truth) {
       if (truth.class_name != result->target.class_name) continue;
       if ((truth.position.head<2>() - result->target.position.head<2>()).norm() > 1.0) continue;
       outcome.goal_to_object_m = std::min(outcome.goal_to_object_m, DistanceToFootprint(truth, result->goal.translation()));
+      outcome.end_to_object_m = std::min(outcome.end_to_object_m, DistanceToFootprint(truth, end));
     }
   }
   const CellIndex goal_cell = context.map->WorldToCell(result->goal.translation());
   outcome.goal_clearance_m = context.map->Contains(goal_cell) ? context.distance_to_occupied.at<float>(goal_cell.y, goal_cell.x) : 0.0;
-  outcome.drive = demo::DrivePath(*context.world, context.T_world_map, result->path);
   const cv::Mat picture = nav::RenderNavigation(*context.semantic_map, &*result);
   outcome.picture = fmt::format("command_{}.png", index + 1);
   WriteFileAtomically(out / outcome.picture, [&](const fs::path& tmp) -> Status {
     if (!cv::imwrite(tmp.string(), picture)) return MakeError(ErrorCode::kIoError, "cannot write PNG").WithFile(tmp.string());
     return Status::Ok();
   }).ThrowIfError();
-  spdlog::info("  \"{}\" -> {}, goal {:.2f} m from it, path {:.1f} m, {}", command,
-               result->target.is_room ? "room " + result->target.room : result->target.id, outcome.goal_to_object_m,
-               result->path.length_m, outcome.drive.arrived ? "arrived" : "did NOT arrive");
+  spdlog::info("  \"{}\" -> {}, path {:.1f} m, {}; goal {:.2f} m from it, robot ended {:.2f} m from it", command,
+               result->target.is_room ? "room " + result->target.room : result->target.id, result->path.length_m,
+               outcome.drive.arrived ? "arrived" : "did NOT arrive", outcome.goal_to_object_m, outcome.end_to_object_m);
   return outcome;
 }
 
@@ -176,6 +180,11 @@ int RunDemo(const DemoArgs& args) {
   context.T_world_map = slam.T_world_map;
   context.map = &slam.map;
   context.distance_to_occupied = grid::DistanceToOccupied(slam.map);
+  const sim::Scene scene(world);
+  const slam::LikelihoodField field = slam::LikelihoodField::FromOccupancyGrid(slam.map, {});
+  context.drive = {&world, &scene, &field, slam.T_world_map};
+  context.true_start = slam.final_truth;
+  context.estimated_start = slam.T_map_base.back();
   timings.slam = SecondsSince(start);
 
   spdlog::info("[3/6] projecting {} RGB-D frames with SLAM poses and fusing", summary.rgbd_frames);
@@ -200,7 +209,7 @@ int RunDemo(const DemoArgs& args) {
   // Navigation reads the bundle back the way `semnav navigate` does.
   const nav::SemanticMap semantic_map = OrThrow(nav::LoadSemanticMap(bundle_dir));
   context.semantic_map = &semantic_map;
-  const std::vector<demo::CommandOutcome> outcomes = CommandStage(context, slam.T_map_base.back(), bundle_dir);
+  const std::vector<demo::CommandOutcome> outcomes = CommandStage(context, context.estimated_start, bundle_dir);
   timings.navigate = SecondsSince(start);
 
   spdlog::info("[6/6] writing the report");

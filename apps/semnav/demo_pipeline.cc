@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "semnav/io/carmen_log.h"
 #include "semnav/io/tum_trajectory.h"
@@ -11,6 +12,9 @@
 #include "semnav/projection/depth_lookup.h"
 #include "semnav/sim/robot.h"
 #include "semnav/sim/scene.h"
+#include "semnav/sim/sensors.h"
+#include "semnav/slam/scan_matcher.h"
+#include "semnav/slam/scan_points.h"
 #include "semnav/slam/slam_runner.h"
 
 namespace semnav::cli::demo {
@@ -98,6 +102,7 @@ SlamStage RunSlamStage(const sim::Dataset& dataset) {
     slam_in_world.push_back(stage.T_world_map * stage.T_map_base[i]);
     odom_in_world.push_back(T_world_odom * stage.T_odom_base[i]);
   }
+  stage.final_truth = truth_at_scans.back();
   stage.slam_errors = Score(slam_in_world, truth_at_scans);
   stage.odometry_errors = Score(odom_in_world, truth_at_scans);
   return stage;
@@ -167,34 +172,49 @@ std::vector<objects::MappedObject> GroundTruthInMapFrame(const sim::Dataset& dat
   return out;
 }
 
-DriveOutcome DrivePath(const sim::World& world, const Pose2& T_world_map, const nav::Path& path) {
+DriveOutcome DrivePath(const DriveContext& context, const Pose2& true_start, const Pose2& estimated_start,
+                       const nav::Path& path, std::uint64_t seed) {
   DriveOutcome outcome;
+  outcome.final_truth = true_start;
   if (path.poses.empty()) return outcome;
+  const sim::World& world = *context.world;
   std::vector<Eigen::Vector2d> route;
-  for (const Pose2& p : path.poses) route.push_back(T_world_map * p.translation());
-  const sim::Scene scene(world);
+  for (const Pose2& p : path.poses) route.push_back(p.translation());
   sim::RouteFollower follower(world.robot, sim::FollowerOptions{}, route);
-  Pose2 pose(route.front(), (T_world_map * path.poses.front()).theta());
+  const Pose2 T_base_laser = world.laser.T_base_laser.ToPose2();
+  std::mt19937_64 rng(seed);
+  Pose2 truth = true_start, estimate = estimated_start;
   sim::Twist twist;
   constexpr double kDt = 0.02;
+  const int scan_every = std::max(1, static_cast<int>(std::lround(1.0 / (world.laser.rate * kDt))));
   constexpr int kClearanceBeams = 72;
   std::vector<double> ranges;
   outcome.min_clearance_m = std::numeric_limits<double>::infinity();
   const double time_limit = 30.0 + 4.0 * path.length_m / std::max(world.robot.max_linear_speed, 0.05);
-  int step = 0;
-  for (; !follower.done() && outcome.seconds < time_limit; ++step) {
-    twist = follower.Step(pose, twist, kDt);
-    pose = sim::IntegrateTwist(pose, twist, kDt);
+  for (int step = 0; !follower.done() && outcome.seconds < time_limit; ++step) {
+    twist = follower.Step(estimate, twist, kDt);
+    truth = sim::IntegrateTwist(truth, twist, kDt);
+    estimate = sim::IntegrateTwist(estimate, twist, kDt);  // dead reckoning between scans
     outcome.seconds += kDt;
+    if (step % scan_every == 0) {
+      // Localisation: the scan of the true world matched against the SLAM map, from the prediction.
+      const msg::LaserScan scan = sim::SimulateLaserScan(*context.scene, world.laser, {}, truth, Time(), rng);
+      const auto points = slam::ThinPoints(slam::ScanPoints(scan, world.laser.max_range), 0.05);
+      const Pose2 predicted = estimate * T_base_laser;
+      const slam::ScanMatchResult match = slam::RefineScanMatch(*context.field, points, predicted, predicted, {});
+      if (match.score > 0.3) estimate = match.pose * T_base_laser.inverse();
+    }
     if (step % 5 == 0) {
-      // Clearance of the footprint centre at a low and a mid height (tables, low boxes).
+      // Clearance of the footprint centre at a low and a mid height (chairs, low boxes, table tops).
       for (double z : {0.1, 0.4}) {
-        scene.CastScan(pose, z, -kPi, 2.0 * kPi / kClearanceBeams, kClearanceBeams, 5.0, ranges);
+        context.scene->CastScan(truth, z, -kPi, 2.0 * kPi / kClearanceBeams, kClearanceBeams, 5.0, ranges);
         for (double r : ranges) outcome.min_clearance_m = std::min(outcome.min_clearance_m, r);
       }
     }
   }
-  outcome.final_distance_m = (pose.translation() - route.back()).norm();
+  outcome.final_truth = truth;
+  outcome.final_distance_m = (estimate.translation() - route.back()).norm();
+  outcome.localisation_error_m = ((context.T_world_map * estimate).translation() - truth.translation()).norm();
   outcome.arrived = follower.done() && outcome.final_distance_m <= 0.25;
   return outcome;
 }

@@ -16,6 +16,8 @@
 #include "semnav/objects/evaluation.h"
 #include "semnav/objects/mapped_object.h"
 #include "semnav/sim/dataset.h"
+#include "semnav/sim/scene.h"
+#include "semnav/slam/likelihood_field.h"
 #include "semnav/sim/world.h"
 
 namespace semnav::cli::demo {
@@ -36,6 +38,7 @@ struct SlamStage {
   TrajectoryErrors slam_errors;      // against the simulator's ground truth
   TrajectoryErrors odometry_errors;  // raw wheel odometry against ground truth
   Pose2 T_world_map;                 // anchors the SLAM map frame on the first ground-truth pose
+  Pose2 final_truth;                 // ground truth at the last scan (world frame)
   int integrated_scans = 0;
 };
 
@@ -60,12 +63,27 @@ std::vector<objects::MappedObject> GroundTruthInMapFrame(const sim::Dataset& dat
 
 struct DriveOutcome {
   bool arrived = false;
-  double final_distance_m = 0.0;  // true final position to the goal
-  double min_clearance_m = 0.0;   // nearest obstacle seen along the drive (true world)
-  double seconds = 0.0;           // simulated driving time
+  double final_distance_m = 0.0;      // the robot's localised estimate to the goal at the end (map frame)
+  double localisation_error_m = 0.0;  // |T_world_map * estimate - truth| at the end
+  Pose2 final_truth;                  // where the robot really ended (world frame)
+  double min_clearance_m = 0.0;       // nearest obstacle seen along the drive (true world, from the centre)
+  double seconds = 0.0;               // simulated driving time
 };
 
-// Drives the simulated robot (true world, accel-limited follower) along `path` (map frame).
-DriveOutcome DrivePath(const sim::World& world, const Pose2& T_world_map, const nav::Path& path);
+// What driving needs, built once for all commands.
+struct DriveContext {
+  const sim::World* world = nullptr;
+  const sim::Scene* scene = nullptr;          // the true world, for laser scans and clearance
+  const slam::LikelihoodField* field = nullptr;  // of the SLAM map, for localisation
+  Pose2 T_world_map;
+};
+
+// Drives the simulated robot along `path` (map frame) as a real one would: the follower steers by
+// the robot's pose estimate in the SLAM map (dead reckoning corrected by matching a simulated laser
+// scan of the true world against the map at the laser's rate), while the true pose moves in the
+// world. So local map distortions (SLAM error) move the robot with the map, as they would a robot
+// localising in that map, and what it passes close to in reality is measured.
+DriveOutcome DrivePath(const DriveContext& context, const Pose2& true_start, const Pose2& estimated_start,
+                       const nav::Path& path, std::uint64_t seed);
 
 }  // namespace semnav::cli::demo

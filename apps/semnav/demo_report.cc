@@ -22,7 +22,7 @@ bool CommandSucceeded(const CommandOutcome& o, double psi) {
   // Map clearance is measured between cell centres: half a cell of tolerance. The drive must not touch
   // anything in the true world (the footprint radius is psi).
   return o.drive.arrived && o.drive.min_clearance_m >= psi && o.goal_clearance_m + 0.5 * cell >= psi &&
-         o.goal_to_object_m <= kGoalToObjectLimit;
+         o.goal_to_object_m <= kGoalToObjectLimit && o.end_to_object_m <= kGoalToObjectLimit;
 }
 
 bool AllCommandsSucceeded(const std::vector<CommandOutcome>& outcomes, double psi) {
@@ -74,23 +74,23 @@ std::string FormatReport(std::uint64_t seed, const sim::SimulationSummary& simul
   if (!mapping.rejected_plates.empty()) md += "\n";
   md += fmt::format("## Commands\n\nRobot radius / safety distance psi = {:.2f} m. Goal checks: >= psi from every "
                     "occupied cell of the SLAM map, <= 1 m from the named object's true footprint (a room: its true "
-                    "outline); the simulated robot then drives the path in the true world from the SLAM pose at the end "
-                    "of the route and must arrive without coming closer than psi to anything. Every command starts "
-                    "from that same pose.\n\n"
-                    "| command | target | path (m) | plan (ms) | goal clearance (m) | goal to object (m) | drive | min clearance on the drive (m) | ok | picture |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|\n",
+                    "outline). The simulated robot then drives the path from where it really is at the end of the route, "
+                    "steering by its pose in the SLAM map (dead reckoning corrected by matching a simulated scan of the "
+                    "true world against the map at 5 Hz); it must arrive, end <= 1 m from the named object in reality "
+                    "and never come closer than psi to anything. Every command starts from that same pose.\n\n"
+                    "| command | target | path (m) | plan (ms) | goal clearance (m) | goal to object (m) | drive | robot to object at the end (m) | min clearance on the drive (m) | ok | picture |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|\n",
                     psi);
   for (const auto& o : outcomes) {
     if (!o.result) {
-      md += fmt::format("| {} | **failed**: {} | | | | | | | no | |\n", o.command, o.error);
+      md += fmt::format("| {} | **failed**: {} | | | | | | | | no | |\n", o.command, o.error);
       continue;
     }
     const auto& r = *o.result;
-    md += fmt::format("| {} | {} | {:.2f} | {:.1f} | {:.2f} | {} | {} ({:.2f} m, {:.0f} s) | {:.2f} | {} | {} |\n", o.command,
-                      TargetName(r), r.path.length_m, r.planning_ms, o.goal_clearance_m,
-                      fmt::format("{:.2f}", o.goal_to_object_m),
-                      o.drive.arrived ? "arrived" : "not arrived", o.drive.final_distance_m, o.drive.seconds,
-                      o.drive.min_clearance_m, CommandSucceeded(o, psi) ? "yes" : "no", o.picture);
+    md += fmt::format("| {} | {} | {:.2f} | {:.1f} | {:.2f} | {:.2f} | {} ({:.0f} s; estimate vs truth {:.2f} m) | {:.2f} | {:.2f} | {} | {} |\n",
+                      o.command, TargetName(r), r.path.length_m, r.planning_ms, o.goal_clearance_m, o.goal_to_object_m,
+                      o.drive.arrived ? "arrived" : "not arrived", o.drive.seconds, o.drive.localisation_error_m,
+                      o.end_to_object_m, o.drive.min_clearance_m, CommandSucceeded(o, psi) ? "yes" : "no", o.picture);
   }
   md += "\nWhy each target:\n\n";
   for (const auto& o : outcomes) {
@@ -116,6 +116,9 @@ nlohmann::json CommandJson(const CommandOutcome& o, double psi) {
   j["goal_to_object_m"] = std::isfinite(o.goal_to_object_m) ? nlohmann::json(o.goal_to_object_m) : nlohmann::json();
   j["arrived"] = o.drive.arrived;
   j["drive_final_distance_m"] = o.drive.final_distance_m;
+  j["drive_localisation_error_m"] = o.drive.localisation_error_m;
+  j["drive_end_world"] = {o.drive.final_truth.x(), o.drive.final_truth.y(), o.drive.final_truth.theta()};
+  j["end_to_object_m"] = std::isfinite(o.end_to_object_m) ? nlohmann::json(o.end_to_object_m) : nlohmann::json();
   j["drive_min_clearance_m"] = o.drive.min_clearance_m;
   j["drive_seconds"] = o.drive.seconds;
   j["picture"] = o.picture;

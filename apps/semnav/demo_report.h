@@ -22,13 +22,17 @@ struct RunContext {
   const nav::SemanticMap* semantic_map = nullptr;    // the bundle as navigation loads it
   std::vector<objects::MappedObject> ground_truth;   // in the map frame
   Pose2 T_world_map;
+  DriveContext drive;                                // the true world + the SLAM map's field
+  Pose2 true_start;                                  // world frame: where the robot really is
+  Pose2 estimated_start;                             // map frame: where SLAM says it is
 };
 
 struct CommandOutcome {
   std::string command;
   std::optional<nav::NavigationResult> result;  // empty when the command failed
   std::string error;
-  double goal_to_object_m = 0.0;   // goal to the named object's true footprint
+  double goal_to_object_m = 0.0;   // goal to the named object's true footprint (a room: its outline)
+  double end_to_object_m = 0.0;    // the robot's true final position to the same
   double goal_clearance_m = 0.0;   // goal to the nearest occupied cell of the map
   DriveOutcome drive;
   std::string picture;             // PNG file name in the output folder

@@ -76,7 +76,8 @@ TEST(DemoCommand, RunsEndToEndAndEveryFigureHoldsUpFromTheFiles) {
   EXPECT_GE(map->door_plates.size(), 5u);  // 7 measured (seed 1)
 
   const nlohmann::json report = nlohmann::json::parse(ReadFile(out / "report.json").value());
-  // Measured (seed 1): SLAM 0.10 m mean against 5.1 m for raw odometry; precision 0.79, recall 0.86.
+  // Measured (seed 1): SLAM 0.10-0.15 m mean against 5.1 m for raw odometry; precision 0.79-0.81,
+  // recall 0.83-0.86 (the range over SLAM revisions).
   EXPECT_LT(report["slam"]["error"]["mean_m"].get<double>(), 0.2);
   EXPECT_GT(report["slam"]["odometry_error"]["mean_m"].get<double>(), 1.0);
   EXPECT_GT(report["object_map"]["precision"].get<double>(), 0.70);
@@ -102,6 +103,9 @@ TEST(DemoCommand, RunsEndToEndAndEveryFigureHoldsUpFromTheFiles) {
     EXPECT_GE(distance.at<float>(cell.y, cell.x) + 0.025, psi) << command;
     EXPECT_LE(DistanceToNamedThing(world, c["target"], T_world_map * goal), 1.0) << command;
     EXPECT_TRUE(c["arrived"].get<bool>()) << command;
+    // Where the robot really ended (it steers by its pose in the SLAM map): near the named thing too.
+    const Eigen::Vector2d end(c["drive_end_world"][0].get<double>(), c["drive_end_world"][1].get<double>());
+    EXPECT_LE(DistanceToNamedThing(world, c["target"], end), 1.0) << command;
     EXPECT_GE(c["drive_min_clearance_m"].get<double>(), psi) << command;
     EXPECT_GT(c["path"].size(), 1u) << command;
     EXPECT_FALSE(cv::imread((out / c["picture"].get<std::string>()).string()).empty()) << command;
