@@ -1,7 +1,9 @@
 // build-map on a simulator output (docs/DATASET.md): detections from the dataset's detection files
 // (--detections sim) or a real detector on the rendered images (a model card), robot poses from the
-// ground truth or a TUM trajectory of T_map_base_link, the camera mount from the dataset, and the
-// occupancy grid from the CARMEN log's scans inserted at those poses (seed 000 eq. 5).
+// ground truth, from SLAM on the run's CARMEN log (--poses slam: slam::RunSlam's default mode, as
+// `semnav slam` runs it; its grid becomes the bundle's), or a TUM trajectory of T_map_base_link, the
+// camera mount from the dataset, and (ground truth, file) the occupancy grid from the CARMEN log's
+// scans inserted at those poses (seed 000 eq. 5).
 
 #include <fmt/format.h>
 
@@ -14,6 +16,7 @@
 #include "semnav/io/tum_trajectory.h"
 #include "semnav/perception/detector.h"
 #include "semnav/sim/dataset.h"
+#include "semnav/slam/slam_runner.h"
 
 namespace semnav::cli {
 
@@ -57,6 +60,45 @@ std::vector<msg::Detection2D> FrameDetections(const sim::DatasetFrame& frame, pe
   return OrThrowValue(detector->Detect(bgr)).detections;
 }
 
+// SLAM poses at camera frames: the pose of the last scan at or before the frame, carried forward by
+// the wheel odometry increment since that scan (camera and laser run at different rates).
+struct SlamPoses {
+  std::vector<Time> stamps;
+  std::vector<Pose2> T_map_base;
+  std::vector<Pose2> T_odom_base;
+  grid::OccupancyGrid map{grid::OccupancyGridOptions{}};
+
+  Pose2 At(Time stamp, const Pose2& odometry) const {
+    const auto after = std::upper_bound(stamps.begin(), stamps.end(), stamp);
+    const std::size_t i = after == stamps.begin() ? 0 : static_cast<std::size_t>(after - stamps.begin()) - 1;
+    return T_map_base[i] * T_odom_base[i].between(odometry);
+  }
+};
+
+SlamPoses RunSlamOnLog(const sim::Dataset& dataset) {
+  const std::vector<io::CarmenLaser> scans = io::LoadScans(dataset.carmen_log);
+  slam::SlamRunResult result = slam::RunSlam(scans, slam::SlamConfig{}, [](int done, int total) {
+    fmt::print(stderr, "build-map: slam {}/{} scans\n", done, total);
+  });
+  SlamPoses poses;
+  for (const io::CarmenLaser& laser : scans) {
+    poses.stamps.push_back(laser.scan.header.stamp);
+    poses.T_odom_base.push_back(laser.odom_pose);
+  }
+  poses.T_map_base = std::move(result.trajectory);
+  poses.map = std::move(result.map);
+  return poses;
+}
+
+// The robot's rotation rate at frame `i` from the wheel odometry (central difference): what the robot
+// itself knows about its motion blur.
+double OdometryAngularSpeed(const std::vector<sim::DatasetFrame>& frames, std::size_t i) {
+  const std::size_t a = i > 0 ? i - 1 : i;
+  const std::size_t b = i + 1 < frames.size() ? i + 1 : i;
+  return projection::AngularSpeed(Pose3::FromPose2(frames[a].odometry), Pose3::FromPose2(frames[b].odometry),
+                                  frames[b].stamp - frames[a].stamp);
+}
+
 }  // namespace
 
 SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder) {
@@ -72,27 +114,31 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
     throw SemnavError(MakeError(ErrorCode::kFailedPrecondition, "camera '" + camera_name + "' has no depth")
                           .WithField("--projection"));
   }
-  if (args.poses == "slam") {
-    throw SemnavError(MakeError(ErrorCode::kUnsupported, "--poses slam: no SLAM pose source is available yet; "
-                                                         "run SLAM and pass its trajectory file").WithField("--poses"));
-  }
+  const bool slam = args.poses == "slam";
   const std::vector<io::StampedPose3> trajectory =
-      ReadSortedTrajectory(args.poses == "ground-truth" ? dataset.trajectory : std::filesystem::path(args.poses));
+      slam ? std::vector<io::StampedPose3>{}
+           : ReadSortedTrajectory(args.poses == "ground-truth" ? dataset.trajectory : std::filesystem::path(args.poses));
   std::unique_ptr<perception::Detector> detector;
   if (args.detections != "sim") {
     perception::DetectorOptions options;
     options.num_threads = args.threads;
     detector = OrThrowValue(perception::LoadDetector(args.detections, options));
   }
-  const grid::OccupancyGrid grid = BuildGrid(dataset, trajectory);
-  const msg::OccupancyGrid grid_message = grid.ToMessage();
+  std::optional<SlamPoses> slam_poses;
+  if (slam) slam_poses = RunSlamOnLog(dataset);
+  const msg::OccupancyGrid grid_message = slam ? slam_poses->map.ToMessage() : BuildGrid(dataset, trajectory).ToMessage();
   const PinholeCamera pinhole = OrThrowValue(PinholeCamera::Create(camera->intrinsics));
-  std::size_t done = 0;
-  for (const sim::DatasetFrame& frame : camera->frames) {
-    if (++done % 100 == 0) fmt::print(stderr, "build-map: frame {}/{}\n", done, camera->frames.size());
-    const std::optional<Pose3> T_world_base =
-        args.poses == "ground-truth" ? std::optional<Pose3>(WorldFromRobot(frame.T_world_base))
-                                     : InterpolateTrajectory(trajectory, frame.stamp, 0.5);
+  for (std::size_t f = 0; f < camera->frames.size(); ++f) {
+    const sim::DatasetFrame& frame = camera->frames[f];
+    if ((f + 1) % 100 == 0) fmt::print(stderr, "build-map: frame {}/{}\n", f + 1, camera->frames.size());
+    std::optional<Pose3> T_world_base;
+    if (args.poses == "ground-truth") {
+      T_world_base = WorldFromRobot(frame.T_world_base);
+    } else if (slam) {
+      T_world_base = WorldFromRobot(slam_poses->At(frame.stamp, frame.odometry));
+    } else {
+      T_world_base = InterpolateTrajectory(trajectory, frame.stamp, 0.5);
+    }
     if (!T_world_base) continue;
     msg::DepthImage depth;
     if (!mono) {
@@ -102,7 +148,8 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
       }
       depth.depth_m = OrThrowValue(sim::LoadDepthMetres(frame.depth, camera->depth_scale));
     }
-    const projection::CameraView view{pinhole, *T_world_base, camera->T_base_camera};
+    projection::CameraView view{pinhole, *T_world_base, camera->T_base_camera};
+    view.angular_speed = OdometryAngularSpeed(camera->frames, f);
     builder.AddFrame(FrameDetections(frame, detector.get()), view, mono ? nullptr : &depth, &grid_message);
   }
   return {grid_message};

@@ -41,6 +41,10 @@ std::string SemnavFusionOptions::Validate() const {
   if (!(log_odds_hit > 0.0 && log_odds_miss <= 0.0 && log_odds_max > 0.0)) {
     return "log_odds_hit/log_odds_miss/log_odds_max: need hit > 0, miss <= 0, max > 0";
   }
+  if (!(exclusion_fraction >= 0.0 && blur_angular_speed >= 0.0)) {
+    return "exclusion_fraction/blur_angular_speed: must be >= 0";
+  }
+  if (!(blur_evidence_weight >= 0.0 && blur_evidence_weight <= 1.0)) return "blur_evidence_weight: must be in [0, 1]";
   if (confirm_observations < 1) return "confirm_observations: must be >= 1";
   if (!(remove_confirmed_below < 0.0 && remove_tentative_below < log_odds_hit)) {
     return "remove_confirmed_below/remove_tentative_below: need confirmed < 0 and tentative < log_odds_hit";

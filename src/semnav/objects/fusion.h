@@ -45,13 +45,27 @@ struct SemnavFusionOptions {
   double log_odds_hit = 0.85;
   double log_odds_miss = -0.4;
   double log_odds_max = 6.0;
-  int confirm_observations = 3;        // K: sightings before a hypothesis is confirmed
+  int confirm_observations = 3;        // K: (weighted) sightings before a hypothesis is confirmed
   double remove_tentative_below = -0.3;  // unconfirmed hypotheses die here (missed twice after one hit)
   double remove_confirmed_below = -2.0;  // confirmed ones need repeated misses
   // Merging converged hypotheses of one class: squared Mahalanobis (P_a + P_b, xy) below this, or
   // centres nearer than merge_distance.
   double merge_chi2 = 5.99;
   double merge_distance = 0.15;  // m
+  // Physical exclusion: two solid objects' centres are at least the diameter of the circle inscribed
+  // in their footprints apart (the narrowest side of the class's typical footprint,
+  // projection/class_priors.h). Same-class hypotheses nearer than this fraction of it are merged
+  // (below 1: real objects vary in size). 0 disables.
+  double exclusion_fraction = 0.8;
+  // Motion blur (seed 002 section 3.3, cluster 1: wrong boxes around the real objects while the
+  // robot turns): in frames taken while the camera turns faster than blur_angular_speed
+  // (CameraView::angular_speed; 0 disables), each hit, miss and sighting counts blur_evidence_weight
+  // of a sharp frame's. A blurred detection is less likely to be a real object (the likelihood ratio
+  // of a hit shrinks) and a blurred miss says less about absence (the detector misses more), so a
+  // hypothesis needs several times the blurred support, or sharp views, to be confirmed. Weight 0:
+  // blurred frames only refine hypotheses they gate with and create none.
+  double blur_angular_speed = 0.4;  // rad/s
+  double blur_evidence_weight = 0.6;
   // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
   // centres closer than about half the smaller one's footprint, so hypotheses of different classes
   // closer than cross_class_merge_fraction x the smaller class's typical footprint length

@@ -29,12 +29,15 @@ struct ExtentSample {
 struct Hypothesis {
   int number = 0;  // creation order: stable ids
   std::string class_name;
+  Eigen::Vector3d class_size = Eigen::Vector3d::Zero();  // the class's typical size (class_priors.h)
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
-  int observations = 0;
+  int observations = 0;   // detections fused into it
+  double sightings = 0.0; // of those, weighted by their frame's evidence weight: towards K
   double log_odds = 0.0;
   bool confirmed = false;
-  std::vector<ExtentSample> extents;  // the first kMaxExtents box-cloud extents
+  bool touched = false;  // created or updated in the current frame: a merge candidate
+  std::vector<ExtentSample> extents;       // the first kMaxExtents box-cloud extents
   std::map<std::string, int> class_votes;  // sightings per detected class (after cross-class merges)
 };
 
@@ -45,26 +48,32 @@ double PlanarMahalanobis2(const Eigen::Vector3d& a, const Eigen::Vector3d& b, co
   return d.dot(s.topLeftCorner<2, 2>().ldlt().solve(d));
 }
 
+// Smallest side of a class's typical footprint.
+double FootprintWidth(const Eigen::Vector3d& size) { return std::min(size.x(), size.y()); }
+
 class SemnavFusion final : public FusionBackend {
  public:
   explicit SemnavFusion(const SemnavFusionOptions& options) : options_(options) {}
   std::string name() const override { return "semnav"; }
 
   void AddFrame(const FusionFrame& frame) override {
+    const bool blurred = options_.blur_angular_speed > 0.0 && frame.view.angular_speed > options_.blur_angular_speed;
+    const double weight = blurred ? options_.blur_evidence_weight : 1.0;
     std::map<std::string, std::vector<int>> by_class;
     for (int i = 0; i < static_cast<int>(frame.observations.size()); ++i) {
       by_class[frame.observations[i].class_name].push_back(i);
     }
+    for (Hypothesis& h : hypotheses_) h.touched = false;
     std::vector<char> hit(hypotheses_.size(), 0);
     const std::size_t existing = hypotheses_.size();
-    for (const auto& [class_name, indices] : by_class) AssociateClass(frame, class_name, indices, hit);
-    for (std::size_t h = 0; h < existing; ++h) {
+    for (const auto& [class_name, indices] : by_class) AssociateClass(frame, class_name, indices, weight, hit);
+    for (std::size_t h = 0; h < existing && weight > 0.0; ++h) {
       if (!hit[h] && ExpectedVisible(hypotheses_[h].mean, frame.view, frame.depth, frame.grid, options_.visibility)) {
-        hypotheses_[h].log_odds += options_.log_odds_miss;
+        hypotheses_[h].log_odds += weight * options_.log_odds_miss;
       }
     }
     for (Hypothesis& h : hypotheses_) {
-      if (h.observations >= options_.confirm_observations && h.log_odds > 0.0) h.confirmed = true;
+      if (h.sightings >= options_.confirm_observations - 1e-9 && h.log_odds > 0.0) h.confirmed = true;
     }
     std::erase_if(hypotheses_, [this](const Hypothesis& h) {
       return h.log_odds < (h.confirmed ? options_.remove_confirmed_below : options_.remove_tentative_below);
@@ -92,8 +101,11 @@ class SemnavFusion final : public FusionBackend {
   }
 
  private:
+  // One global assignment of the frame's observations of one class to that class's hypotheses.
+  // `weight` scales the frame's existence evidence (motion blur, SemnavFusionOptions); a frame of
+  // weight 0 creates no hypothesis.
   void AssociateClass(const FusionFrame& frame, const std::string& class_name, const std::vector<int>& indices,
-                      std::vector<char>& hit) {
+                      double weight, std::vector<char>& hit) {
     std::vector<int> candidates;
     for (int h = 0; h < static_cast<int>(hit.size()); ++h) {
       if (hypotheses_[h].class_name == class_name) candidates.push_back(h);
@@ -113,15 +125,15 @@ class SemnavFusion final : public FusionBackend {
       const projection::ObjectObservation& z = frame.observations[indices[i]];
       if (assignment[i] >= 0) {
         const int h = candidates[assignment[i]];
-        Update(hypotheses_[h], z);
+        Update(hypotheses_[h], z, weight);
         hit[h] = 1;
-      } else {
-        Create(z);
+      } else if (weight > 0.0) {
+        Create(z, weight);
       }
     }
   }
 
-  void Update(Hypothesis& h, const projection::ObjectObservation& z) const {
+  void Update(Hypothesis& h, const projection::ObjectObservation& z, double weight) const {
     const Eigen::Matrix3d s = h.covariance + z.covariance;
     const Eigen::Matrix3d gain = h.covariance * s.inverse();
     h.mean += gain * (z.position - h.mean);
@@ -130,20 +142,26 @@ class SemnavFusion final : public FusionBackend {
     h.covariance += options_.process_sigma * options_.process_sigma * Eigen::Matrix3d::Identity();
     h.covariance.topLeftCorner<2, 2>() += options_.min_sigma * options_.min_sigma * Eigen::Matrix2d::Identity();
     ++h.observations;
-    ++h.class_votes[z.class_name];
-    h.log_odds = std::min(h.log_odds + options_.log_odds_hit, options_.log_odds_max);
+    h.touched = true;
     AddExtent(h, z);
+    if (weight <= 0.0) return;
+    h.sightings += weight;
+    ++h.class_votes[z.class_name];
+    h.log_odds = std::min(h.log_odds + weight * options_.log_odds_hit, options_.log_odds_max);
   }
 
-  void Create(const projection::ObjectObservation& z) {
+  void Create(const projection::ObjectObservation& z, double weight) {
     Hypothesis h;
     h.number = next_number_++;
     h.class_name = z.class_name;
+    h.class_size = projection::DefaultClassSize(z.class_name);
     h.mean = z.position;
     h.covariance = z.covariance;
     h.observations = 1;
+    h.sightings = weight;
     h.class_votes[z.class_name] = 1;
-    h.log_odds = options_.log_odds_hit;
+    h.log_odds = weight * options_.log_odds_hit;
+    h.touched = true;
     AddExtent(h, z);
     hypotheses_.push_back(std::move(h));
   }
@@ -155,57 +173,69 @@ class SemnavFusion final : public FusionBackend {
   // The measured extent with the median footprint area (robust to partial and over-grown views), or
   // the class's typical size when no projector measured one.
   static ExtentSample RepresentativeExtent(const Hypothesis& h) {
-    if (h.extents.empty()) return {projection::DefaultClassSize(h.class_name), 0.0};
+    if (h.extents.empty()) return {h.class_size, 0.0};
     std::vector<ExtentSample> sorted = h.extents;
     std::sort(sorted.begin(), sorted.end(),
               [](const auto& a, const auto& b) { return a.size.x() * a.size.y() < b.size.x() * b.size.y(); });
     return sorted[sorted.size() / 2];
   }
 
+  // Only hypotheses that moved this frame can have converged onto another one.
   void MergeConverged() {
     for (bool merged = true; merged;) {
       merged = false;
       for (std::size_t a = 0; a < hypotheses_.size() && !merged; ++a) {
-        for (std::size_t b = a + 1; b < hypotheses_.size() && !merged; ++b) {
-          if (ShouldMerge(hypotheses_[a], hypotheses_[b])) {
-            Merge(hypotheses_[a], hypotheses_[b]);
-            hypotheses_.erase(hypotheses_.begin() + static_cast<std::ptrdiff_t>(b));
-            merged = true;
-          }
+        if (!hypotheses_[a].touched) continue;
+        for (std::size_t b = 0; b < hypotheses_.size() && !merged; ++b) {
+          if (a == b || !ShouldMerge(hypotheses_[a], hypotheses_[b])) continue;
+          const std::size_t into = hypotheses_[a].number < hypotheses_[b].number ? a : b;
+          const std::size_t from = into == a ? b : a;
+          Merge(hypotheses_[into], hypotheses_[from]);
+          hypotheses_.erase(hypotheses_.begin() + static_cast<std::ptrdiff_t>(from));
+          merged = true;
         }
       }
     }
   }
 
   bool ShouldMerge(const Hypothesis& a, const Hypothesis& b) const {
-    if (a.class_name != b.class_name) {
-      const Eigen::Vector3d d = a.mean - b.mean;
-      const double length_a = projection::DefaultClassSize(a.class_name).head<2>().maxCoeff();
-      const double length_b = projection::DefaultClassSize(b.class_name).head<2>().maxCoeff();
-      return d.norm() < options_.cross_class_merge_fraction * std::min(length_a, length_b) &&
-             d.dot((a.covariance + b.covariance).ldlt().solve(d)) < options_.cross_class_merge_chi2;
-    }
     const double distance = (a.mean - b.mean).head<2>().norm();
-    if (distance < options_.merge_distance) return true;
+    if (a.class_name != b.class_name) {
+      const double limit =
+          options_.cross_class_merge_fraction * std::min(a.class_size.head<2>().maxCoeff(), b.class_size.head<2>().maxCoeff());
+      if (distance >= limit) return false;
+      const Eigen::Vector3d d = a.mean - b.mean;
+      return d.dot((a.covariance + b.covariance).ldlt().solve(d)) < options_.cross_class_merge_chi2;
+    }
+    // Two solid objects cannot be closer than the diameter of the circle inscribed in their
+    // footprints, so same-class centres nearer than a fraction of the class's narrowest side are one.
+    const double exclusion = std::max(options_.merge_distance, options_.exclusion_fraction * FootprintWidth(a.class_size));
+    if (distance < exclusion) return true;
     return distance < options_.max_association_distance &&
            PlanarMahalanobis2(a.mean, b.mean, a.covariance + b.covariance) < options_.merge_chi2;
   }
 
-  // Information-weighted fusion of two estimates of one object; `into` keeps the older id.
+  // Two estimates of one object become one; `into` is the older one (its id stays). The process
+  // noise floors every covariance at about the same size after a few updates, so the covariances no
+  // longer say how much support each estimate has: the means are weighted by their sightings
+  // instead (a stray hypothesis of a few blurred boxes barely moves a well-seen object), and the
+  // covariance is the better-supported one's.
   static void Merge(Hypothesis& into, const Hypothesis& from) {
-    const Eigen::Matrix3d info_a = into.covariance.inverse();
-    const Eigen::Matrix3d info_b = from.covariance.inverse();
-    const Eigen::Matrix3d covariance = (info_a + info_b).inverse();
-    into.mean = covariance * (info_a * into.mean + info_b * from.mean);
-    into.covariance = covariance;
-    into.number = std::min(into.number, from.number);
+    const double wa = std::max(into.sightings, 1e-3);
+    const double wb = std::max(from.sightings, 1e-3);
+    into.mean = (wa * into.mean + wb * from.mean) / (wa + wb);
+    if (wb > wa) into.covariance = from.covariance;
     for (const auto& [name, votes] : from.class_votes) into.class_votes[name] += votes;
-    into.class_name = std::max_element(into.class_votes.begin(), into.class_votes.end(), [](const auto& x, const auto& y) {
-                        return x.second < y.second;
-                      })->first;
+    if (!into.class_votes.empty()) {
+      into.class_name = std::max_element(into.class_votes.begin(), into.class_votes.end(),
+                                         [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+    }
+    into.class_size = projection::DefaultClassSize(into.class_name);
     into.observations += from.observations;
+    into.sightings += from.sightings;
     into.log_odds = std::max(into.log_odds, from.log_odds);
     into.confirmed = into.confirmed || from.confirmed;
+    into.touched = true;
     for (const ExtentSample& e : from.extents) {
       if (into.extents.size() < kMaxExtents) into.extents.push_back(e);
     }

@@ -26,12 +26,31 @@ void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d&
   if (direction.norm() < 1e-6) return;
   direction.normalize();
   const Eigen::Vector3d prior = DefaultClassSize(observation.class_name);
-  const double aspect = std::min(prior.x(), prior.y()) / std::max(prior.x(), prior.y());
-  const double shift = std::clamp(0.5 * (lateral_width * aspect - visible_depth), 0.0, options.max_shift);
+  const double a = std::max(prior.x(), prior.y());
+  const double b = std::min(prior.x(), prior.y());
+  // Two orientation hypotheses for the footprint (the prior's shape at an unknown scale): its long
+  // side faces the camera (scale W / a, extent along the ray W b / a) or its short side does (scale
+  // W / b, extent W a / b). Each is weighted by how plausible its scale is under a log-normal size
+  // prior around the class's typical size; their spread adds to the uncertainty along the ray.
+  const double width = std::max(lateral_width, 1e-3);
+  const double d_long = width * b / a;
+  const double d_short = width * a / b;
+  const auto plausibility = [&](double scale) {
+    const double l = std::log(scale) / std::max(options.size_log_sigma, 1e-6);
+    return std::exp(-0.5 * l * l);
+  };
+  double w_long = plausibility(width / a);
+  double w_short = plausibility(width / b);
+  const double total = w_long + w_short;
+  w_long = total > 0.0 ? w_long / total : 0.5;
+  w_short = 1.0 - w_long;
+  const double along = w_long * d_long + w_short * d_short;
+  const double spread2 = w_long * (d_long - along) * (d_long - along) + w_short * (d_short - along) * (d_short - along);
+  const double shift = std::clamp(0.5 * (along - visible_depth), 0.0, options.max_shift);
   const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
   observation.position += shift * d;
-  const double sigma = options.relative_sigma * shift;
-  observation.covariance += sigma * sigma * d * d.transpose();
+  const double variance = options.relative_sigma * options.relative_sigma * shift * shift + 0.25 * spread2;
+  observation.covariance += variance * d * d.transpose();
 }
 
 }  // namespace semnav::projection

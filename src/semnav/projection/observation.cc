@@ -1,6 +1,14 @@
 #include "semnav/projection/observation.h"
 
+#include <Eigen/Geometry>
+
 namespace semnav::projection {
+
+double AngularSpeed(const Pose3& before, const Pose3& after, double dt) {
+  if (!(dt > 0.0)) return 0.0;
+  const Eigen::AngleAxisd relative(before.rotation().conjugate() * after.rotation());
+  return std::abs(relative.angle()) / dt;
+}
 
 Eigen::Matrix3d BackProjectionCovariance(const PinholeIntrinsics& intrinsics, const Eigen::Vector2d& pixel,
                                          double depth, double sigma_px, double sigma_z) {

@@ -20,8 +20,16 @@ struct CameraView {
   PinholeCamera camera;
   Pose3 T_world_robot;   // eq. 9 (a planar robot pose lifted to SE3, or a full 6-DoF pose)
   Pose3 T_robot_camera;  // eq. 8 (camera mount, optical frame)
+  // rad/s: how fast the camera rotated when the frame was taken (wheel odometry, a gyro, or the
+  // camera trajectory; AngularSpeed below). Motion blur grows with it (seed 002 section 3.3: the false
+  // positive clusters come from frames taken while turning). 0 = still or unknown.
+  double angular_speed = 0.0;
   Pose3 T_world_camera() const { return T_world_robot * T_robot_camera; }
 };
+
+// Mean rotation rate between two poses of one body taken `dt` seconds apart: the angle of the
+// relative rotation / dt (rad/s); 0 when dt <= 0.
+double AngularSpeed(const Pose3& before, const Pose3& after, double dt);
 
 struct ObjectObservation {
   std::string class_name;
