@@ -19,7 +19,13 @@ namespace fs = std::filesystem;
 
 int RunBuildMap(const BuildMapArgs& args) {
   objects::MapBuilderOptions options;
-  options.projection = OrThrowValue(objects::ParseProjectionMode(args.projection));
+  auto mode = objects::ParseProjectionMode(args.projection);
+  if (!mode) throw SemnavError(Error(mode.error()).WithField("--projection"));
+  options.projection = *mode;
+  if (args.poses != "ground-truth" && args.poses != "slam" && !fs::is_regular_file(args.poses)) {
+    throw SemnavError(MakeError(ErrorCode::kNotFound, "not ground-truth, slam or a trajectory file")
+                          .WithFile(args.poses).WithField("--poses"));
+  }
   options.fusion = args.fusion;
   options.min_score = args.min_score;
   objects::AlignVisibilityWithProjection(options);
@@ -47,12 +53,11 @@ SEMNAV_COMMAND(CommandSpec{
       auto args = std::make_shared<BuildMapArgs>();
       command.add_option("DATASET", args->dataset, "Simulator output folder or TUM RGB-D folder")->required();
       command.add_option("--out", args->out, "Bundle folder to write")->required();
-      command.add_option("--projection", args->projection, "rgbd | rgbd-cloud | mono")
-          ->check(CLI::IsMember({"rgbd", "rgbd-cloud", "mono"}));
+      command.add_option("--projection", args->projection, "rgbd | rgbd-cloud | mono");
       command.add_option("--detections", args->detections,
                          "sim (the dataset's detection files) or a model card YAML (run the detector)");
       command.add_option("--poses", args->poses, "ground-truth | slam | a TUM trajectory FILE");
-      command.add_option("--fusion", args->fusion, "semnav | naive")->check(CLI::IsMember({"semnav", "naive"}));
+      command.add_option("--fusion", args->fusion, "semnav | naive");
       command.add_option("--camera", args->camera, "Simulator camera (default: rgbd, or mono for --projection mono)");
       command.add_option("--min-score", args->min_score, "Ignore detections scoring below this");
       command.add_option("--threads", args->threads, "Detector threads (0: OpenCV default)");

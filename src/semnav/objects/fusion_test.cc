@@ -132,6 +132,39 @@ TEST(SemnavFusion, OccupiedGridCellOnTheLineOfSightMeansNotExpected) {
   EXPECT_EQ(fusion->Objects().size(), 1u);
 }
 
+TEST(SemnavFusion, BlurredFramesAreWeakerEvidence) {
+  // Three detections of a cup in frames taken while turning fast confirm nothing (0.6 of a sighting
+  // each, K = 3); the same three in still frames confirm it; two more blurred ones do too.
+  const Eigen::Vector3d p(2.5, 0.0, 0.0);
+  for (const double speed : {0.0, 1.0}) {
+    auto fusion = Make("semnav");
+    projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+    view.angular_speed = speed;
+    for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    EXPECT_EQ(fusion->Objects().size(), speed > 0.0 ? 0u : 1u) << "angular speed " << speed;
+    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    EXPECT_EQ(fusion->Objects().size(), 1u) << "angular speed " << speed;
+  }
+}
+
+TEST(SemnavFusion, SameClassHypothesesCloserThanTheFootprintAllowsBecomeOne) {
+  // Two tight clusters of "bed" 0.6 m apart: no Mahalanobis test joins them (2 cm jitter), but two
+  // beds (1.5 m wide at least) cannot stand that close; two bottles 0.6 m apart stay two.
+  std::mt19937 rng(5);
+  std::normal_distribution<double> jitter(0.0, 0.02);
+  for (const std::string name : {"bed", "bottle"}) {
+    auto fusion = Make("semnav");
+    for (int f = 0; f < 8; ++f) {
+      FusionFrame frame{ViewAt(0.0, 0.0, 0.0), {}, nullptr, nullptr};
+      for (const double y : {0.0, 0.6}) {
+        frame.observations.push_back(Observe(name, {3.0 + jitter(rng), y + jitter(rng), 0.0}, 0.03));
+      }
+      fusion->AddFrame(frame);
+    }
+    EXPECT_EQ(fusion->Objects().size(), name == "bed" ? 1u : 2u) << name;
+  }
+}
+
 TEST(FusionRegistry, KnowsItsBackendsAndRejectsOthers) {
   EXPECT_EQ(FusionBackendNames(), (std::vector<std::string>{"naive", "semnav"}));
   const auto unknown = CreateFusionBackend("kalman", FusionOptions{});

@@ -8,6 +8,7 @@
 
 #include "semnav/core/frames.h"
 #include "semnav/projection/box_cloud.h"
+#include "semnav/projection/class_priors.h"
 #include "semnav/projection/depth_lookup.h"
 #include "semnav/projection/floor_ray.h"
 
@@ -84,6 +85,20 @@ TEST(DepthLookup, CentreShiftMovesTheSurfacePointBackByHalfTheMetricWidth) {
   EXPECT_NEAR(observation->position.y(), 0.0, 1e-9);
   // More uncertain along the ray than across it.
   EXPECT_GT(observation->covariance(0, 0), observation->covariance(1, 1));
+}
+
+TEST(CentreShift, AnElongatedFootprintIsDeepWhenSeenEndOnAndShallowFaceOn) {
+  // A couch (typical footprint 1.8 x 0.8): 0.8 m wide across the ray it is seen end-on (1.8 m deep,
+  // centre ~0.9 m behind the surface); 1.8 m wide it is seen face-on (~0.4 m).
+  for (const auto& [width, expected] : {std::pair{0.8, 0.9}, std::pair{1.8, 0.4}}) {
+    ObjectObservation o;
+    o.class_name = "couch";
+    o.position = {2.0, 0.0, 0.4};
+    o.covariance = 0.01 * Eigen::Matrix3d::Identity();
+    ShiftSurfaceToCentre(o, Eigen::Vector3d(0.0, 0.0, 0.9), width, 0.0, CentreShiftOptions{});
+    EXPECT_NEAR(o.position.x() - 2.0, expected, 0.05) << "width " << width;
+    EXPECT_NEAR(o.position.y(), 0.0, 1e-12);
+  }
 }
 
 TEST(DepthLookup, RobustMedianSurvivesAHoleAndRejectsBackground) {
