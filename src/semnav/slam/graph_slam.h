@@ -59,8 +59,9 @@ struct GraphSlamOptions {
   double loop_rotation_weight = 1e4;
   double loop_huber_delta = 3.0;      // Mahalanobis norm where the Huber kernel turns linear
   // Loop-closure information shaped by the scan matcher's covariance (scaled to the weights above),
-  // instead of the fixed diagonal of the weights.
-  bool loop_information_from_covariance = true;
+  // instead of the fixed diagonal of the weights. Off: neutral on the benchmark logs (+-0.0001 m) and
+  // worse on the simulator demo log (0.26 vs < 0.2 m).
+  bool loop_information_from_covariance = false;
   int optimize_every_n_nodes = 100;
   int optimize_iterations = 3;
   int final_optimize_iterations = 20;
