@@ -10,7 +10,7 @@
 
 #include "command.h"
 #include "semnav/core/atomic_file.h"
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 #include "semnav/perception/detection_eval.h"
 #include "semnav/perception/detector.h"
 #include "semnav/perception/image_inputs.h"

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <map>
 
+#include "semnav/core/coco_classes.h"
+
 namespace semnav::nav {
 namespace {
 
@@ -46,16 +48,7 @@ std::optional<std::string> Lookup(std::string_view phrase) {
 }  // namespace
 
 const std::vector<std::string>& CocoClassNames() {
-  static const std::vector<std::string> names = {
-      "person", "bicycle", "car", "motorcycle", "airplane", "bus", "train", "truck", "boat", "traffic light",
-      "fire hydrant", "stop sign", "parking meter", "bench", "bird", "cat", "dog", "horse", "sheep", "cow",
-      "elephant", "bear", "zebra", "giraffe", "backpack", "umbrella", "handbag", "tie", "suitcase", "frisbee",
-      "skis", "snowboard", "sports ball", "kite", "baseball bat", "baseball glove", "skateboard", "surfboard",
-      "tennis racket", "bottle", "wine glass", "cup", "fork", "knife", "spoon", "bowl", "banana", "apple",
-      "sandwich", "orange", "broccoli", "carrot", "hot dog", "pizza", "donut", "cake", "chair", "couch",
-      "potted plant", "bed", "dining table", "toilet", "tv", "laptop", "mouse", "remote", "keyboard",
-      "cell phone", "microwave", "oven", "toaster", "sink", "refrigerator", "book", "clock", "vase", "scissors",
-      "teddy bear", "hair drier", "toothbrush"};
+  static const std::vector<std::string> names(::semnav::CocoClassNames().begin(), ::semnav::CocoClassNames().end());
   return names;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "semnav/core/error.h"
+#include "semnav/core/polygon.h"
 
 namespace semnav::nav {
 
@@ -40,10 +41,6 @@ class RoomTable {
  private:
   std::vector<RoomEntry> rooms_;
 };
-
-bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
-// Distance from p to the polygon's boundary (0 inside or on it).
-double DistanceToPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
 // One door-plate text detection projected into the map.
 struct DoorPlateReading {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 #include "semnav/perception/nms.h"
 
 namespace semnav::perception {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 
 namespace semnav::perception {
 

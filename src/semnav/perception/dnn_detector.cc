@@ -9,7 +9,7 @@
 #include <set>
 
 #include "semnav/core/atomic_file.h"
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 #include "semnav/perception/decoder_registry.h"
 #include "semnav/perception/detector.h"
 #include "semnav/perception/internal/darknet_check.h"

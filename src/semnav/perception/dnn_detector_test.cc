@@ -13,7 +13,7 @@
 
 #include "semnav/core/atomic_file.h"
 #include "semnav/core/testing/shared_data.h"
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 #include "semnav/perception/nms.h"
 #include "semnav/perception/testing/shared_models.h"
 

@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "semnav/core/testing/shared_data.h"
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 #include "semnav/perception/detector.h"
 #include "semnav/perception/nms.h"
 #include "semnav/perception/testing/shared_models.h"

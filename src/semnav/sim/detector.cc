@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "semnav/sim/internal/coco.h"
+#include "semnav/core/coco_classes.h"
 
 namespace semnav::sim {
 
@@ -45,7 +45,7 @@ Status SimulatedDetectorOptions::Validate() const {
   }
   for (const auto& [name, others] : confusable) {
     for (const std::string& other : others) {
-      if (internal::CocoClassId(other) < 0) {
+      if (!OfficialCocoClassId(other)) {
         return MakeError(ErrorCode::kInvalidArgument, "confusable class '" + other + "' is not a COCO class");
       }
     }

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "semnav/sim/detector.h"
-#include "semnav/sim/internal/coco.h"
+#include "semnav/core/coco_classes.h"
 
 namespace semnav::sim {
 namespace {
@@ -55,7 +55,7 @@ SimulatedDetection Make(const Box2& b, const std::string& class_name, double sco
   d.header.frame_id = msg::kCameraOpticalFrame;
   d.bbox = msg::BoundingBox2D::FromXywh(b.u0, b.v0, b.width(), b.height());
   d.class_name = class_name;
-  d.class_id = class_name == kDoorPlateClass ? -1 : internal::CocoClassId(class_name);
+  d.class_id = class_name == kDoorPlateClass ? -1 : OfficialCocoClassId(class_name).value_or(-1);
   d.score = std::clamp(score, 0.01, 0.99);
   out.source = source;
   out.object_id = object_id;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "semnav/core/pinhole_camera.h"
+#include "semnav/core/polygon.h"
 #include "semnav/core/pose3.h"
 
 namespace semnav::sim {
@@ -101,8 +102,5 @@ struct World {
   // The room whose polygon contains (x, y), or nullptr.
   const Room* RoomAt(const Eigen::Vector2d& p) const;
 };
-
-// Even-odd point-in-polygon test.
-bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
 }  // namespace semnav::sim

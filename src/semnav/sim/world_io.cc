@@ -7,7 +7,7 @@
 #include "semnav/core/angle.h"
 #include "semnav/core/atomic_file.h"
 #include "semnav/sim/builtin_world_data.h"
-#include "semnav/sim/internal/coco.h"
+#include "semnav/core/coco_classes.h"
 #include "semnav/sim/internal/sensors_io.h"
 #include "semnav/sim/internal/yaml_fields.h"
 
@@ -129,7 +129,7 @@ void ParseObjects(YamlFields& top, World& world) {
     WorldObject object;
     object.id = static_cast<int>(i);
     object.class_name = f.String("class");
-    object.class_id = internal::CocoClassId(object.class_name);
+    object.class_id = OfficialCocoClassId(object.class_name).value_or(-1);
     if (object.class_id < 0) {
       f.Fail(list[i]["class"], "class", "'" + object.class_name + "' is not a COCO class name (e.g. tv, couch, dining table)");
     }
@@ -190,18 +190,6 @@ const Room* World::RoomAt(const Eigen::Vector2d& p) const {
     if (PolygonContains(room.polygon, p)) return &room;
   }
   return nullptr;
-}
-
-bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
 }
 
 Result<World> ParseWorld(std::string_view yaml_text, const std::string& file_name) {

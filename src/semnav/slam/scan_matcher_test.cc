@@ -8,13 +8,13 @@
 namespace semnav::slam {
 namespace {
 
-struct Segment {
+struct WallSegment {
   Eigen::Vector2d a, b;
 };
 
 // A 8 x 6 m room with a box and a pillar; walls lie on cell centres of the 5 cm grid.
-std::vector<Segment> Room() {
-  const auto seg = [](double ax, double ay, double bx, double by) { return Segment{{ax, ay}, {bx, by}}; };
+std::vector<WallSegment> Room() {
+  const auto seg = [](double ax, double ay, double bx, double by) { return WallSegment{{ax, ay}, {bx, by}}; };
   return {seg(-3.975, -2.975, 4.025, -2.975), seg(4.025, -2.975, 4.025, 3.025), seg(4.025, 3.025, -3.975, 3.025),
           seg(-3.975, 3.025, -3.975, -2.975), seg(1.025, 0.525, 2.025, 0.525),  seg(2.025, 0.525, 2.025, 1.525),
           seg(2.025, 1.525, 1.025, 1.525),    seg(1.025, 1.525, 1.025, 0.525),  seg(-2.025, -1.025, -1.525, -1.025),
@@ -24,7 +24,7 @@ std::vector<Segment> Room() {
 grid::OccupancyGrid RasterizedRoom() {
   grid::OccupancyGridOptions options;
   grid::OccupancyGrid grid(options, Eigen::Vector2d(-5.0, -4.0), 200, 160);
-  for (const Segment& s : Room()) {
+  for (const WallSegment& s : Room()) {
     const int n = static_cast<int>((s.b - s.a).norm() / 0.005) + 1;
     for (int i = 0; i <= n; ++i) grid.SetLogOdds(grid.WorldToCell(s.a + (s.b - s.a) * (double(i) / n)), 3.0f);
   }
@@ -39,7 +39,7 @@ std::vector<Eigen::Vector2d> SimulateScan(const Pose2& T_map_laser, int beams) {
     const Eigen::Vector2d o = T_map_laser.translation();
     const Eigen::Vector2d d(std::cos(T_map_laser.theta() + angle), std::sin(T_map_laser.theta() + angle));
     double best = 1e9;
-    for (const Segment& s : Room()) {
+    for (const WallSegment& s : Room()) {
       const Eigen::Vector2d e = s.b - s.a;
       const double den = d.x() * e.y() - d.y() * e.x();
       if (std::abs(den) < 1e-12) continue;

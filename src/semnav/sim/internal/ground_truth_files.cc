@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "semnav/core/atomic_file.h"
+#include "semnav/io/map_server.h"
+#include "semnav/messages/occupancy_grid.h"
 #include "semnav/sim/scene.h"
 
 namespace semnav::sim::internal {
@@ -82,7 +84,13 @@ Status WriteOccupancyMap(const World& world, double resolution, const std::files
   hi += Eigen::Vector2d::Constant(0.5);
   const int width = static_cast<int>(std::ceil((hi.x() - lo.x()) / resolution));
   const int height = static_cast<int>(std::ceil((hi.y() - lo.y()) / resolution));
-  std::vector<unsigned char> cells(static_cast<std::size_t>(width) * height, 254);  // map_server: 254 free
+  msg::OccupancyGrid grid;
+  grid.header.frame_id = "map";
+  grid.info.resolution = static_cast<float>(resolution);
+  grid.info.width = static_cast<std::uint32_t>(width);
+  grid.info.height = static_cast<std::uint32_t>(height);
+  grid.info.origin = Pose3::FromPose2(Pose2(lo.x(), lo.y(), 0.0));
+  grid.data.assign(static_cast<std::size_t>(width) * height, msg::OccupancyGrid::kFree);
   const Scene scene(world);
   for (const SceneBox& box : scene.boxes()) {
     // Walls and everything that stands on the floor; door plates and objects on tables are not obstacles.
@@ -98,18 +106,12 @@ Status WriteOccupancyMap(const World& world, double resolution, const std::files
         const double lx = box.cos_yaw * dx + box.sin_yaw * dy;
         const double ly = -box.sin_yaw * dx + box.cos_yaw * dy;
         if (std::abs(lx) <= box.half.x() && std::abs(ly) <= box.half.y()) {
-          cells[static_cast<std::size_t>(height - 1 - y) * width + x] = 0;  // PGM row 0 is the top (max y)
+          grid.at(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)) = msg::OccupancyGrid::kOccupied;
         }
       }
     }
   }
-  std::string pgm = fmt::format("P5\n# semnav sim ground truth\n{} {}\n255\n", width, height);
-  pgm.append(reinterpret_cast<const char*>(cells.data()), cells.size());
-  const std::filesystem::path pgm_path = yaml_path.parent_path() / (yaml_path.stem().string() + ".pgm");
-  if (Status s = WriteFileAtomically(pgm_path, pgm); !s.ok()) return s;
-  return WriteFileAtomically(yaml_path, fmt::format("image: {}\nresolution: {}\norigin: [{:.6f}, {:.6f}, 0.0]\n"
-                                                    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
-                                                    pgm_path.filename().string(), resolution, lo.x(), lo.y()));
+  return io::WriteMapServerMap(yaml_path, grid);
 }
 
 }  // namespace semnav::sim::internal

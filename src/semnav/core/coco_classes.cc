@@ -1,9 +1,9 @@
-#include "semnav/perception/coco_names.h"
+#include "semnav/core/coco_classes.h"
 
 #include <array>
 #include <utility>
 
-namespace semnav::perception {
+namespace semnav {
 namespace {
 
 constexpr std::array<std::string_view, 80> kCocoNames = {
@@ -50,12 +50,13 @@ std::string CanonicalClassName(std::string_view name) {
   return std::string(name);
 }
 
-std::optional<int> CocoClassId(std::string_view name) {
-  const std::string canonical = CanonicalClassName(name);
+std::optional<int> OfficialCocoClassId(std::string_view name) {
   for (size_t i = 0; i < kCocoNames.size(); ++i) {
-    if (kCocoNames[i] == canonical) return static_cast<int>(i);
+    if (kCocoNames[i] == name) return static_cast<int>(i);
   }
   return std::nullopt;
 }
 
-}  // namespace semnav::perception
+std::optional<int> CocoClassId(std::string_view name) { return OfficialCocoClassId(CanonicalClassName(name)); }
+
+}  // namespace semnav
