@@ -16,6 +16,7 @@
 #include "demo_pipeline.h"
 #include "demo_report.h"
 #include "semnav/core/atomic_file.h"
+#include "semnav/core/polygon.h"
 #include "semnav/grid/distance_transform.h"
 #include "semnav/nav/navigation_render.h"
 #include "semnav/nav/rooms_json.h"
@@ -78,7 +79,7 @@ demo::CommandOutcome AnswerCommand(const std::string& command, int index, const 
       if (room.number != result->target.room) continue;
       std::vector<Eigen::Vector2d> outline;
       for (const auto& p : room.polygon) outline.push_back(context.T_world_map.inverse() * p);
-      outcome.goal_to_object_m = nav::DistanceToPolygon(outline, result->goal.translation());
+      outcome.goal_to_object_m = DistanceToPolygon(outline, result->goal.translation());
     }
   } else {
     for (const auto& truth : context.ground_truth) {
