@@ -12,6 +12,11 @@
 // maps objects on the floor; the ground-plane assumption cannot place a cup on a table); detections of
 // other objects still go into the map, so if they become objects they count as false positives.
 //
+// Measured 2026-12-13 (`object_map_benchmark --seeds 10 --diagnose`, simulator detector of 5ccbf80):
+// rgbd semnav precision 93.7 % (worst seed 88.9 %), recall 96.3 % (worst 91.9 %), median error
+// 0.053 m; rgbd naive 8.6 % / 98.0 %; mono semnav 36.4 % / 43.8 % over only 16 mappable objects (seed
+// 002's plotting rules leave a 0.6-1.1 m floor band for this camera mount); mono naive 8.4 % / 100 %.
+//
 // Usage: object_map_benchmark [--seeds N=10] [--work DIR=/tmp/semnav_object_map_benchmark]
 //                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--timing-only]
 //                             [--set key=value,...]   (semnav fusion options, for ablations)
