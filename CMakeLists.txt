@@ -14,7 +14,7 @@ option(SEMNAV_BUILD_BENCHMARKS "Build the benchmarks/ programs" ON)
 # fmt, nlohmann-json and std templates again; a batch of 8 files does that once (measured: one nav
 # batch 13 s CPU against 44 s for its 8 files apart). Code must therefore not reuse a name from an
 # anonymous namespace within a module; a collision is a compile error, never silent.
-option(SEMNAV_UNITY "Compile the library and the CLI in unity batches" ON)
+option(SEMNAV_UNITY "Compile the library, the CLI and each module's tests in unity batches" ON)
 set(SEMNAV_UNITY_BATCH 8)
 
 find_program(CCACHE_PROGRAM ccache)
