@@ -14,7 +14,7 @@ option(SEMNAV_BUILD_BENCHMARKS "Build the benchmarks/ programs" ON)
 # fmt, nlohmann-json and std templates again; a batch of 8 files does that once (measured: one nav
 # batch 13 s CPU against 44 s for its 8 files apart). Code must therefore not reuse a name from an
 # anonymous namespace within a module; a collision is a compile error, never silent.
-option(SEMNAV_UNITY "Compile the library and the CLI in unity batches" ON)
+option(SEMNAV_UNITY "Compile the library, the CLI and each module's tests in unity batches" ON)
 set(SEMNAV_UNITY_BATCH 8)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -77,8 +77,16 @@ if(SEMNAV_BUILD_TESTS)
     SEMNAV_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SEMNAV_CLI_PATH="$<TARGET_FILE:semnav_cli>")
   semnav_set_warnings(semnav_testing)
+  set(SEMNAV_TEST_MODULES "")
   foreach(test_source ${SEMNAV_TEST_SOURCES})
-    semnav_add_test(${test_source})
+    file(RELATIVE_PATH relative "${CMAKE_CURRENT_SOURCE_DIR}/src/semnav" "${test_source}")
+    string(REGEX REPLACE "/.*" "" module "${relative}")
+    list(APPEND SEMNAV_TEST_MODULES ${module})
+    list(APPEND SEMNAV_TESTS_OF_${module} ${test_source})
+  endforeach()
+  list(REMOVE_DUPLICATES SEMNAV_TEST_MODULES)
+  foreach(module ${SEMNAV_TEST_MODULES})
+    semnav_add_module_tests(${module} ${SEMNAV_TESTS_OF_${module}})
   endforeach()
 endif()
 
