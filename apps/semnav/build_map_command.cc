@@ -43,6 +43,9 @@ int RunBuildMap(const BuildMapArgs& args) {
   fmt::print("build-map: {} frames, {} detections, {} projected ({}), fusion {}: {} objects:{}\n", stats.frames,
              stats.detections, stats.observations, args.projection, args.fusion, bundle.objects.objects.size(),
              classes);
+  if (source.frames_without_depth > 0) {
+    fmt::print("build-map: skipped {} frames without depth (and without detections)\n", source.frames_without_depth);
+  }
   fmt::print("bundle: {}/{{map.yaml, map.pgm, objects.json, semantic_map.png}}\n", args.out);
   return kExitOk;
 }

@@ -90,16 +90,14 @@ SlamPoses RunSlamOnLog(const sim::Dataset& dataset) {
   return poses;
 }
 
-// The robot's rotation rate at frame `i` from the wheel odometry (central difference): what the robot
-// itself knows about its motion blur.
+}  // namespace
+
 double OdometryAngularSpeed(const std::vector<sim::DatasetFrame>& frames, std::size_t i) {
   const std::size_t a = i > 0 ? i - 1 : i;
   const std::size_t b = i + 1 < frames.size() ? i + 1 : i;
   return projection::AngularSpeed(Pose3::FromPose2(frames[a].odometry), Pose3::FromPose2(frames[b].odometry),
                                   frames[b].stamp - frames[a].stamp);
 }
-
-}  // namespace
 
 SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder) {
   const sim::Dataset dataset = OrThrowValue(sim::LoadDataset(args.dataset));
@@ -126,7 +124,9 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
   }
   std::optional<SlamPoses> slam_poses;
   if (slam) slam_poses = RunSlamOnLog(dataset);
-  const msg::OccupancyGrid grid_message = slam ? slam_poses->map.ToMessage() : BuildGrid(dataset, trajectory).ToMessage();
+  SourceResult result;
+  result.grid = slam ? slam_poses->map.ToMessage() : BuildGrid(dataset, trajectory).ToMessage();
+  const msg::OccupancyGrid& grid_message = result.grid;
   const PinholeCamera pinhole = OrThrowValue(PinholeCamera::Create(camera->intrinsics));
   for (std::size_t f = 0; f < camera->frames.size(); ++f) {
     const sim::DatasetFrame& frame = camera->frames[f];
@@ -140,8 +140,16 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
       T_world_base = InterpolateTrajectory(trajectory, frame.stamp, 0.5);
     }
     if (!T_world_base) continue;
+    std::vector<msg::Detection2D> detections = FrameDetections(frame, detector.get());
     msg::DepthImage depth;
     if (!mono) {
+      if (frame.depth.empty() && detections.empty()) {
+        // A light run (`semnav sim --light`, the demo's) writes depth only where there are
+        // detections. Without depth the frame's expected-but-missed views cannot be told from
+        // occluded ones, so it is skipped rather than fed as misses.
+        ++result.frames_without_depth;
+        continue;
+      }
       if (frame.depth.empty()) {
         throw SemnavError(MakeError(ErrorCode::kFailedPrecondition, "the run has no depth images (--no-images)")
                               .WithFile(args.dataset).WithField("--projection"));
@@ -150,9 +158,9 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
     }
     projection::CameraView view{pinhole, *T_world_base, camera->T_base_camera};
     view.angular_speed = OdometryAngularSpeed(camera->frames, f);
-    builder.AddFrame(FrameDetections(frame, detector.get()), view, mono ? nullptr : &depth, &grid_message);
+    builder.AddFrame(detections, view, mono ? nullptr : &depth, &grid_message);
   }
-  return {grid_message};
+  return result;
 }
 
 }  // namespace semnav::cli

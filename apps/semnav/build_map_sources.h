@@ -4,10 +4,12 @@
 // and poses, feeds the MapBuilder, and builds the occupancy grid of the bundle.
 
 #include <string>
+#include <vector>
 
 #include "semnav/core/error.h"
 #include "semnav/messages/occupancy_grid.h"
 #include "semnav/objects/map_builder.h"
+#include "semnav/sim/dataset.h"
 
 namespace semnav::cli {
 
@@ -25,10 +27,15 @@ struct BuildMapArgs {
 
 struct SourceResult {
   msg::OccupancyGrid grid;
+  int frames_without_depth = 0;  // RGB-D frames skipped: no depth image and no detections
 };
 
 // Dispatches on the dataset type. Throws SemnavError on bad input.
 SourceResult RunSource(const BuildMapArgs& args, objects::MapBuilder& builder);
+
+// The robot's rotation rate at camera frame `i` from the wheel odometry (central difference over the
+// neighbouring frames): what the robot itself knows about its motion blur (CameraView::angular_speed).
+double OdometryAngularSpeed(const std::vector<sim::DatasetFrame>& frames, std::size_t i);
 
 template <typename T>
 T OrThrowValue(Result<T> r) {

@@ -1,5 +1,7 @@
 #include "demo_pipeline.h"
 
+#include "build_map_sources.h"
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -120,11 +122,15 @@ MappingStage RunMappingStage(const sim::Dataset& dataset, const sim::World& worl
   const PinholeCamera pinhole = OrThrow(PinholeCamera::Create(camera->intrinsics));
   std::vector<nav::DoorPlateReading> plate_readings;
   MappingStage stage;
-  for (const sim::DatasetFrame& frame : camera->frames) {
+  for (std::size_t f = 0; f < camera->frames.size(); ++f) {
+    const sim::DatasetFrame& frame = camera->frames[f];
     ++stage.frames;
     const auto labelled = OrThrow(sim::LoadDetections(frame.detections));
     projection::CameraView view{pinhole, Pose3::FromPose2(SlamPoseAt(slam, frame.stamp, frame.odometry)),
                                 camera->T_base_camera};
+    // The fusion discounts evidence from frames taken while turning (motion blur): the robot's own
+    // odometry says how fast it turned, as in build-map.
+    view.angular_speed = OdometryAngularSpeed(camera->frames, f);
     std::vector<msg::Detection2D> detections;
     for (const auto& d : labelled) detections.push_back(d.detection);
     stage.detections += static_cast<int>(detections.size());

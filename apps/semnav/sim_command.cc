@@ -22,6 +22,7 @@ struct SimArgs {
   bool no_images = false;
   bool no_mono = false;
   bool no_rgbd = false;
+  bool light = false;
 };
 
 int RunSim(const SimArgs& args) {
@@ -40,6 +41,10 @@ int RunSim(const SimArgs& args) {
   options.write_images = !args.no_images;
   options.mono = !args.no_mono;
   options.rgbd = !args.no_rgbd;
+  if (args.light) {  // what `semnav demo` writes
+    options.write_rgb = false;
+    options.depth_only_with_detections = true;
+  }
   if (!args.route.empty()) options.route = sim::LoadRoute(args.route).ValueOrThrow();
   fmt::print(stderr, "sim: world '{}' ({} walls, {} rooms, {} objects), seed {}\n", world.name, world.walls.size(),
              world.rooms.size(), world.objects.size(), args.seed);
@@ -75,6 +80,8 @@ SEMNAV_COMMAND(CommandSpec{
       app.add_flag("--no-images", args->no_images, "Write no PNG images (detections, poses and logs still)");
       app.add_flag("--no-mono", args->no_mono, "Leave out the monocular camera");
       app.add_flag("--no-rgbd", args->no_rgbd, "Leave out the RGB-D camera");
+      app.add_flag("--light", args->light,
+                   "No colour images, and depth only for frames with detections (what `semnav demo` writes)");
       return [args] { return RunSim(*args); };
     }});
 

@@ -21,14 +21,15 @@ class BuildMapCommand : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new ::semnav::testing::TemporaryDirectory();
     // 40 simulated seconds of the built-in office (the first corridor stretch and room); 20 under
-    // the sanitizers (ASan is 10-20x slower).
+    // the sanitizers (ASan is 10-20x slower). A light run (no colour, depth only on frames with
+    // detections), as the demo writes.
 #ifdef SEMNAV_SANITIZED
     const char* duration = "20";
 #else
     const char* duration = "40";
 #endif
     const auto run = RunCommand(CliPath().string() + " sim --out " + dataset().string() + " --seed 4 --duration " +
-                                duration + " --no-mono 2>&1");
+                                duration + " --no-mono --light 2>&1");
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
   static void TearDownTestSuite() {
@@ -55,6 +56,8 @@ TEST_F(BuildMapCommand, GroundTruthPosesGiveABundleThatEvalMapScores) {
   const auto mapped = ReadObjectsJson(out / "objects.json");
   ASSERT_TRUE(mapped.ok()) << mapped.error().ToString();
   EXPECT_FALSE(mapped->objects.empty()) << run.output;
+  // Frames of the light run without depth had no detections: skipped and counted, not an error.
+  EXPECT_NE(run.output.find("skipped "), std::string::npos) << run.output;
   const auto eval = RunCommand(CliPath().string() + " eval-map " + out.string() + " " +
                                (dataset() / "ground_truth" / "objects.json").string() + " 2>&1");
   ASSERT_EQ(eval.exit_code, 0) << eval.output;
