@@ -6,19 +6,23 @@
 //
 // Scoring per run: mapped objects are matched against every object of ground_truth/objects.json (a
 // correct object is never a false positive): TP = matched mapped objects, FP = the others. Recall is
-// over the objects the run could map: those with at least 3 true detections (sim_source "true") that
-// the projector turned into a world point ("mappable"); FN = mappable objects nobody matches, recall
-// = found / mappable. For the monocular camera only floor-standing objects are mappable (seed 002
-// maps objects on the floor; the ground-plane assumption cannot place a cup on a table); detections of
-// other objects still go into the map, so if they become objects they count as false positives.
+// reported over three nested sets of ground-truth objects (RecallSet below): "seen" (the detector
+// found it at least once under its own class; the honest figure), "placeable" (of those, at least
+// one such detection projected to a world point) and "world" (every object, seen or not). For the
+// monocular camera the subset is floor-standing objects (seed 002 maps objects on the floor; the
+// ground-plane assumption cannot place a cup on a table); detections of other objects still go into
+// the map, so if they become objects they count against precision unless they match one.
 //
-// Measured 2026-12-13 (`object_map_benchmark --seeds 10 --diagnose`, simulator detector of 5ccbf80):
-// rgbd semnav precision 93.7 % (worst seed 88.9 %), recall 96.3 % (worst 91.9 %), median error
-// 0.053 m; rgbd naive 8.6 % / 98.0 %; mono semnav 36.4 % / 43.8 % over only 16 mappable objects (seed
-// 002's plotting rules leave a 0.6-1.1 m floor band for this camera mount); mono naive 8.4 % / 100 %.
+// Measured 2026-12-13 (`object_map_benchmark --seeds 10 --work /tmp/omb_objects --diagnose`):
+// rgbd semnav precision 97.5 % (worst seed 94.9 %), recall over seen objects 95.1 % (742/780, worst
+// seed 91.1 %), over every object 89.4 %, median error 0.053 m, p95 0.303 m; rgbd naive 11.1 % /
+// 98.2 %; mono semnav 37.9 % precision, recall 6.7 % of the 163 placeable floor objects (most are
+// placed by one or two detections: seed 002's plotting rules leave a 0.6-1.1 m floor band for this
+// mount, much as for seed 002's own TurtleBot camera); mono naive 8.4 % / 90.8 % (placeable).
+// Projection + fusion with 20 detections: 0.22 ms per frame (rgbd, semnav), 0.50 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--work DIR=/tmp/semnav_object_map_benchmark]
-//                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--timing-only]
+//                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--list] [--timing-only]
 //                             [--set key=value,...]   (semnav fusion options, for ablations)
 
 #include <fmt/format.h>
@@ -41,10 +45,22 @@ namespace {
 using namespace semnav;
 namespace fs = std::filesystem;
 
+// Recall is reported over three nested sets of ground-truth objects (the subset: every object for
+// RGB-D; floor-standing objects for monocular, the ones seed 002's ground-plane method can place):
+//   seen       the detector found it at least once under its own class (sim_source "true" or
+//              "contact_error"): the camera saw it; the honest denominator;
+//   placeable  of those, at least one such detection the projector turned into a world point;
+//   world      every object of the subset in the world, seen or not (the route does not pass them all).
+struct RecallSet {
+  int found = 0, total = 0;
+  std::vector<double> per_seed;
+};
+
 struct Totals {
-  int true_positives = 0, false_positives = 0, false_negatives = 0, mappable = 0;
+  int true_positives = 0, false_positives = 0;
+  RecallSet seen, placeable, world;
   std::vector<double> errors;
-  std::vector<double> seed_precision, seed_recall;
+  std::vector<double> seed_precision;
   double seconds = 0.0;
   int frames = 0;
   benchmark::ErrorCauses causes;
@@ -58,10 +74,13 @@ struct Truth {
 
 // --set key=value,...: semnav fusion options to vary (ablations); unknown keys are an error.
 std::map<std::string, double> g_overrides;
+// --list: every false positive and false negative of every run on stderr.
+bool g_list = false;
 
 void ApplyOverrides(objects::SemnavFusionOptions& o) {
   const std::map<std::string, double*> keys = {
       {"blur_angular_speed", &o.blur_angular_speed}, {"blur_evidence_weight", &o.blur_evidence_weight},
+      {"blur_agree_chi2", &o.blur_agree_chi2},
       {"exclusion_fraction", &o.exclusion_fraction}, {"gate_chi2", &o.gate_chi2},
       {"log_odds_hit", &o.log_odds_hit},             {"log_odds_miss", &o.log_odds_miss},
       {"remove_confirmed_below", &o.remove_confirmed_below}, {"remove_tentative_below", &o.remove_tentative_below},
@@ -102,12 +121,30 @@ Truth LoadTruth(const sim::Dataset& dataset) {
   return truth;
 }
 
-void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth, const std::vector<char>& mappable,
+// Which ground-truth objects of the evaluation subset a run saw / could place (RecallSet).
+struct Coverage {
+  std::vector<char> subset;
+  std::vector<int> seen, placeable;  // own-class detections / projected ones, per object
+};
+
+void AddRecall(const std::vector<char>& members, const std::vector<char>& matched, RecallSet& r) {
+  int found = 0, total = 0;
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    if (!members[j]) continue;
+    ++total;
+    found += matched[j];
+  }
+  r.found += found;
+  r.total += total;
+  r.per_seed.push_back(total == 0 ? 1.0 : static_cast<double>(found) / total);
+}
+
+void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth, const Coverage& coverage,
            const std::vector<benchmark::LabelledObservation>& labelled, Totals& t) {
   const objects::EvaluationOptions options;
   const objects::Evaluation e = objects::EvaluateObjectMap(mapped, truth.objects, options);
   std::vector<char> matched(truth.objects.size(), 0);
-  int tp = 0, fp = 0, fn = 0, n_mappable = 0;
+  int tp = 0, fp = 0;
   for (std::size_t i = 0; i < mapped.size(); ++i) {
     if (e.match_of_mapped[i] >= 0) {
       matched[e.match_of_mapped[i]] = 1;
@@ -115,24 +152,41 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
       continue;
     }
     ++fp;
-    ++t.causes.false_positives[benchmark::FalsePositiveCause(mapped[i], e, truth.objects, labelled, 0.4)];
+    const std::string cause = benchmark::FalsePositiveCause(mapped[i], e, truth.objects, labelled, 0.4);
+    ++t.causes.false_positives[cause];
+    if (g_list) {
+      fmt::print(stderr, "  FP {} {} at ({:.2f}, {:.2f}, {:.2f}) size ({:.2f}, {:.2f}, {:.2f}), {} observations, "
+                 "confidence {:.2f}\n", cause, mapped[i].class_name, mapped[i].position.x(), mapped[i].position.y(),
+                 mapped[i].position.z(), mapped[i].size.x(), mapped[i].size.y(), mapped[i].size.z(),
+                 mapped[i].observations, mapped[i].confidence);
+    }
     ++t.causes.false_positives_by_class[mapped[i].class_name];
   }
+  std::vector<char> seen(truth.objects.size(), 0), placeable(truth.objects.size(), 0);
   for (std::size_t j = 0; j < truth.objects.size(); ++j) {
-    if (!mappable[j]) continue;
-    ++n_mappable;
+    seen[j] = coverage.subset[j] && coverage.seen[j] > 0;
+    placeable[j] = seen[j] && coverage.placeable[j] > 0;
+    if (!seen[j]) continue;
     t.causes.nearest_by_class[truth.objects[j].class_name].push_back(benchmark::NearestSameClass(truth.objects[j], mapped));
     if (matched[j]) continue;
-    ++fn;
-    ++t.causes.false_negatives[benchmark::FalseNegativeCause(static_cast<int>(j), mapped, e, truth.objects,
-                                                             options.match_distance)];
+    const std::string cause =
+        benchmark::FalseNegativeCause(static_cast<int>(j), mapped, e, truth.objects, options.match_distance);
+    if (g_list) {
+      fmt::print(stderr, "  FN {} {} at ({:.2f}, {:.2f}, {:.2f}) size ({:.2f}, {:.2f}, {:.2f}): {} own-class detections, "
+                 "{} projected; nearest same-class mapped {:.2f} m\n", cause, truth.objects[j].class_name,
+                 truth.objects[j].position.x(), truth.objects[j].position.y(), truth.objects[j].position.z(),
+                 truth.objects[j].size.x(), truth.objects[j].size.y(), truth.objects[j].size.z(), coverage.seen[j],
+                 coverage.placeable[j], benchmark::NearestSameClass(truth.objects[j], mapped));
+    }
+    ++t.causes.false_negatives[cause];
+    ++t.causes.false_negatives_by_class[truth.objects[j].class_name + " " + cause];
   }
+  AddRecall(seen, matched, t.seen);
+  AddRecall(placeable, matched, t.placeable);
+  AddRecall(coverage.subset, matched, t.world);
   t.true_positives += tp;
   t.false_positives += fp;
-  t.false_negatives += fn;
-  t.mappable += n_mappable;
   t.seed_precision.push_back(tp + fp == 0 ? 1.0 : static_cast<double>(tp) / (tp + fp));
-  t.seed_recall.push_back(n_mappable == 0 ? 1.0 : static_cast<double>(n_mappable - fn) / n_mappable);
   t.errors.insert(t.errors.end(), e.errors.begin(), e.errors.end());
 }
 
@@ -152,7 +206,9 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
     runs.push_back({fusion, objects::MapBuilder::Create(options).ValueOrThrow()});
   }
   const PinholeCamera pinhole = PinholeCamera::Create(camera.intrinsics).ValueOrThrow();
-  std::vector<int> usable_true(truth.objects.size(), 0);
+  Coverage coverage{std::vector<char>(truth.objects.size(), 1), std::vector<int>(truth.objects.size(), 0),
+                    std::vector<int>(truth.objects.size(), 0)};
+  if (mono) coverage.subset = truth.on_floor;
   std::vector<benchmark::LabelledObservation> labelled;
   for (std::size_t f = 0; f < camera.frames.size(); ++f) {
     const sim::DatasetFrame& frame = camera.frames[f];
@@ -166,10 +222,12 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
     view.angular_speed = OdometryAngularSpeed(camera.frames, f);
     for (const auto& l : detections_labelled) {
       const auto projected = runs.back().builder->Project({l.detection}, view, rgbd ? &depth : nullptr);
-      if (projected.empty()) continue;
       const auto id = truth.index_of_id.find(l.sim_object_id);
       const int index = l.sim_object_id >= 0 && id != truth.index_of_id.end() ? id->second : -1;
-      if (l.sim_source == "true" && index >= 0) ++usable_true[index];
+      const bool own_class = (l.sim_source == "true" || l.sim_source == "contact_error") && index >= 0;
+      if (own_class) ++coverage.seen[index];
+      if (projected.empty()) continue;
+      if (own_class) ++coverage.placeable[index];
       labelled.push_back({projected.front(), l.sim_source, index});
     }
     for (Run& run : runs) {
@@ -178,21 +236,15 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
       run.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
   }
-  std::vector<char> mappable(truth.objects.size(), 0);
-  for (std::size_t j = 0; j < truth.objects.size(); ++j) mappable[j] = usable_true[j] >= 3 && (rgbd || truth.on_floor[j]);
   for (Run& run : runs) {
     Totals& t = totals[fmt::format("{:<10} {:<6}", objects::ProjectionModeName(mode), run.fusion)];
-    Score(run.builder->Objects(), truth, mappable, labelled, t);
+    if (g_list) fmt::print(stderr, "{} {}:\n", objects::ProjectionModeName(mode), run.fusion);
+    Score(run.builder->Objects(), truth, coverage, labelled, t);
     t.seconds += run.seconds;
     t.frames += static_cast<int>(camera.frames.size());
   }
 }
 
-double Mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
 double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
 
 std::string Causes(const std::map<std::string, int>& causes) {
@@ -201,27 +253,35 @@ std::string Causes(const std::map<std::string, int>& causes) {
   return out.empty() ? "-" : out;
 }
 
+std::string RecallCell(const RecallSet& r) {
+  return fmt::format("{:.1f} % ({}/{}; worst seed {:.1f} %)", r.total == 0 ? 100.0 : 100.0 * r.found / r.total, r.found,
+                     r.total, 100 * Worst(r.per_seed));
+}
+
 void PrintTables(const std::map<std::string, Totals>& totals, int seeds, bool diagnose) {
-  fmt::print("Seed 002 protocol, built-in office, {} seeds, match 0.5 m (optimal), ground-truth poses, simulated detections\n\n", seeds);
-  fmt::print("| projection fusion | TP | FP | FN | mappable | precision | recall | precision mean / worst seed | "
-             "recall mean / worst seed | median err (m) | p95 err (m) | ms / frame |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  fmt::print("Seed 002 protocol, built-in office, {} seeds, match 0.5 m (optimal), ground-truth poses, simulated detections\n"
+             "Recall subset: every object (rgbd); floor-standing objects only (mono: the ground-plane method cannot "
+             "place a cup on a table). seen = detected at least once under its own class; placeable = of those, at "
+             "least one such detection projected to a world point; world = every object of the subset.\n\n",
+             seeds);
+  fmt::print("| projection fusion | TP | FP | precision (worst seed) | recall seen | recall placeable | recall world | "
+             "median err (m) | p95 err (m) | ms / frame |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [key, t] : totals) {
     const int claimed = t.true_positives + t.false_positives;
-    fmt::print("| {} | {} | {} | {} | {} | {:.1f} % | {:.1f} % | {:.1f} / {:.1f} % | {:.1f} / {:.1f} % | {:.3f} | {:.3f} | {:.3f} |\n",
-               key, t.true_positives, t.false_positives, t.false_negatives, t.mappable,
-               claimed == 0 ? 100.0 : 100.0 * t.true_positives / claimed,
-               t.mappable == 0 ? 100.0 : 100.0 * (t.mappable - t.false_negatives) / t.mappable,
-               100 * Mean(t.seed_precision), 100 * Worst(t.seed_precision), 100 * Mean(t.seed_recall),
-               100 * Worst(t.seed_recall), objects::Percentile(t.errors, 50), objects::Percentile(t.errors, 95),
-               1e3 * t.seconds / std::max(1, t.frames));
+    fmt::print("| {} | {} | {} | {:.1f} % ({:.1f} %) | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} |\n", key,
+               t.true_positives, t.false_positives, claimed == 0 ? 100.0 : 100.0 * t.true_positives / claimed,
+               100 * Worst(t.seed_precision), RecallCell(t.seen), RecallCell(t.placeable), RecallCell(t.world),
+               objects::Percentile(t.errors, 50), objects::Percentile(t.errors, 95), 1e3 * t.seconds / std::max(1, t.frames));
   }
   if (!diagnose) return;
-  fmt::print("\n| projection fusion | false positives by cause | by class | false negatives by cause |\n|---|---|---|---|\n");
+  fmt::print("\n| projection fusion | false positives by cause | by class | false negatives by cause | by class |\n"
+             "|---|---|---|---|---|\n");
   for (const auto& [key, t] : totals) {
-    fmt::print("| {} | {} | {} | {} |\n", key, Causes(t.causes.false_positives), Causes(t.causes.false_positives_by_class),
-               Causes(t.causes.false_negatives));
+    fmt::print("| {} | {} | {} | {} | {} |\n", key, Causes(t.causes.false_positives),
+               Causes(t.causes.false_positives_by_class), Causes(t.causes.false_negatives),
+               Causes(t.causes.false_negatives_by_class));
   }
-  fmt::print("\n| projection fusion | per class: mappable objects, median / p90 distance to the nearest same-class mapped object (m) |\n|---|---|\n");
+  fmt::print("\n| projection fusion | per class: seen objects, median / p90 distance to the nearest same-class mapped object (m) |\n|---|---|\n");
   for (const auto& [key, t] : totals) {
     std::string cells;
     for (const auto& [name, d] : t.causes.nearest_by_class) {
@@ -310,6 +370,8 @@ Args ParseArgs(int argc, char** argv) {
         g_overrides[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
         start = end + 1;
       }
+    } else if (a == "--list") {
+      g_list = true;
     } else if (a == "--diagnose") {
       args.diagnose = true;
     } else if (a == "--no-timing") {

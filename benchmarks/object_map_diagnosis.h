@@ -1,7 +1,7 @@
 #pragma once
 
 // Where the errors of an object map come from, for object_map_benchmark: every mapped object that
-// matches no ground-truth object (a false positive) and every mappable ground-truth object that no
+// matches no ground-truth object (a false positive) and every seen ground-truth object that no
 // mapped object matches (a false negative) is given a cause, from the simulator's labels of the
 // detections that were projected near it. Benchmark-only: it needs the simulator's ground truth.
 //
@@ -41,7 +41,8 @@ struct ErrorCauses {
   std::map<std::string, int> false_positives;           // cause -> count
   std::map<std::string, int> false_positives_by_class;  // class -> count
   std::map<std::string, int> false_negatives;           // cause -> count
-  // Per class: distances from each mappable ground-truth object to the nearest mapped object of its
+  std::map<std::string, int> false_negatives_by_class;  // "class cause" -> count
+  // Per class: distances from each seen ground-truth object to the nearest mapped object of its
   // class (matched or not; 9 m when none), to tell a bad centre estimate from a missed object.
   std::map<std::string, std::vector<double>> nearest_by_class;
 };

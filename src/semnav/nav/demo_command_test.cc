@@ -76,13 +76,13 @@ TEST(DemoCommand, RunsEndToEndAndEveryFigureHoldsUpFromTheFiles) {
   EXPECT_GE(map->door_plates.size(), 5u);  // 7 measured (seed 1)
 
   const nlohmann::json report = nlohmann::json::parse(ReadFile(out / "report.json").value());
-  // Measured (seed 1): SLAM 0.10-0.15 m mean against 5.1 m for raw odometry; precision 0.92, recall
-  // 0.87 since the mapping stage weights motion-blurred frames by the odometry's turn rate (0.74-0.81
-  // / 0.83-0.86 before).
+  // Measured (seed 1): SLAM 0.10-0.15 m mean against 5.1 m for raw odometry; precision 0.95, recall
+  // 0.88 (0.92 / 0.87 once the mapping stage weighted motion-blurred frames by the odometry's turn
+  // rate; 0.74-0.81 / 0.83-0.86 before; now with metric size plausibility and graded misses).
   EXPECT_LT(report["slam"]["error"]["mean_m"].get<double>(), 0.2);
   EXPECT_GT(report["slam"]["odometry_error"]["mean_m"].get<double>(), 1.0);
-  EXPECT_GT(report["object_map"]["precision"].get<double>(), 0.88);
-  EXPECT_GT(report["object_map"]["recall"].get<double>(), 0.82);
+  EXPECT_GT(report["object_map"]["precision"].get<double>(), 0.92);
+  EXPECT_GT(report["object_map"]["recall"].get<double>(), 0.84);
   EXPECT_TRUE(report["all_ok"].get<bool>());
 
   // Every command, re-checked: the goal keeps psi from the map's obstacles (half a cell of

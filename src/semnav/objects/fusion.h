@@ -65,7 +65,11 @@ struct SemnavFusionOptions {
   // hypothesis needs several times the blurred support, or sharp views, to be confirmed. Weight 0:
   // blurred frames only refine hypotheses they gate with and create none.
   double blur_angular_speed = 0.4;  // rad/s
-  double blur_evidence_weight = 0.6;
+  double blur_evidence_weight = 0.4;
+  // ... except a blurred observation that gates with a hypothesis within this squared Mahalanobis
+  // distance (chi-square 2 dof; 2.41 = 70 %): it landed where the object already is, so its box was
+  // not misplaced, and it counts as a sharp one. 0: blurred observations always count less.
+  double blur_agree_chi2 = 2.41;
   // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
   // centres closer than about half the smaller one's footprint, so hypotheses of different classes
   // closer than cross_class_merge_fraction x the smaller class's typical footprint length

@@ -133,8 +133,9 @@ TEST(SemnavFusion, OccupiedGridCellOnTheLineOfSightMeansNotExpected) {
 }
 
 TEST(SemnavFusion, BlurredFramesAreWeakerEvidence) {
-  // Three detections of a cup in frames taken while turning fast confirm nothing (0.6 of a sighting
-  // each, K = 3); the same three in still frames confirm it; two more blurred ones do too.
+  // Three detections of a cup in frames taken while turning fast confirm nothing (the first counts
+  // 0.4 of a sighting, the two that land on it count fully: 2.4 < K = 3); the same three in still
+  // frames confirm it; two more blurred ones do too.
   const Eigen::Vector3d p(2.5, 0.0, 0.0);
   for (const double speed : {0.0, 1.0}) {
     auto fusion = Make("semnav");
@@ -145,6 +146,66 @@ TEST(SemnavFusion, BlurredFramesAreWeakerEvidence) {
     for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
     EXPECT_EQ(fusion->Objects().size(), 1u) << "angular speed " << speed;
   }
+}
+
+TEST(SemnavFusion, ScatteredBlurredBoxesConfirmNothingWhereAgreeingOnesDo) {
+  // Motion blur misplaces boxes: blurred observations scattered around a spot (each gating with the
+  // hypothesis, none within the agreement bound) count 0.4 of a sighting each, so six of them
+  // (2.4) confirm nothing; six that land on the same spot do.
+  const std::vector<Eigen::Vector2d> offsets = {{0.0, 0.0},  {0.12, 0.0}, {-0.12, 0.02}, {0.0, 0.13},
+                                                {0.02, -0.13}, {0.12, 0.12}};
+  for (const bool scattered : {true, false}) {
+    auto fusion = Make("semnav");
+    projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+    view.angular_speed = 1.0;
+    for (const Eigen::Vector2d& d : offsets) {
+      const Eigen::Vector3d p = Eigen::Vector3d(2.5, 0.0, 0.4) + (scattered ? Eigen::Vector3d(d.x(), d.y(), 0.0)
+                                                                            : Eigen::Vector3d::Zero());
+      fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    }
+    EXPECT_EQ(fusion->Objects().size(), scattered ? 0u : 1u) << (scattered ? "scattered" : "agreeing");
+  }
+}
+
+// A camera 1 m up looking along +x (level), with a depth image that is `far` everywhere except the
+// columns [u0, u1), which are `near`.
+struct DepthScene {
+  projection::CameraView view;
+  msg::DepthImage depth;
+};
+DepthScene LevelCamera(float far, float near, int u0, int u1) {
+  DepthScene scene{ViewAt(0.0, 0.0, 0.0), {}};
+  scene.view.T_robot_camera = CameraMountFromTilt({0.0, 0.0, 1.0}, 0.0);
+  scene.depth.depth_m = cv::Mat(480, 640, CV_32FC1, cv::Scalar(far));
+  if (u1 > u0) scene.depth.depth_m.colRange(u0, u1).setTo(near);
+  return scene;
+}
+
+TEST(Visibility, DetectionQualityFallsWithOcclusionTruncationSizeAndRange) {
+  const VisibilityOptions options;
+  const Eigen::Vector3d chair(0.5, 0.5, 0.9);
+  // A chair 2.5 m ahead at the image centre, nothing in front of it: a full-quality view.
+  const DepthScene clear = LevelCamera(2.6f, 0.0f, 0, 0);
+  EXPECT_DOUBLE_EQ(ExpectedDetectionQuality({2.5, 0.0, 1.0}, chair, clear.view, &clear.depth, nullptr, options), 1.0);
+  // Something 1 m away fills the image's left half: the chair (u = 319.5 +- 52.5 px) has half its
+  // silhouette samples occluded -> (0.5 - 0.25) / (0.75 - 0.25) of the quality.
+  const DepthScene half = LevelCamera(2.6f, 1.0f, 0, 320);
+  EXPECT_NEAR(ExpectedDetectionQuality({2.5, 0.0, 1.0}, chair, half.view, &half.depth, nullptr, options), 0.5, 1e-9);
+  // Entirely hidden: not expected.
+  const DepthScene hidden = LevelCamera(2.6f, 1.0f, 0, 640);
+  EXPECT_EQ(ExpectedDetectionQuality({2.5, 0.0, 1.0}, chair, hidden.view, &hidden.depth, nullptr, options), 0.0);
+  // A cup (10 cm) 2.5 m away is 21 px = 0.044 of the image height: (0.044 - 0.02) / 0.06 of the quality.
+  const double cup = ExpectedDetectionQuality({2.5, 0.0, 1.0}, {0.09, 0.09, 0.1}, clear.view, &clear.depth, nullptr,
+                                              options);
+  EXPECT_NEAR(cup, (525.0 * 0.1 / 2.5 / 480.0 - 0.02) / 0.06, 1e-9);
+  // At 4 m, between full_quality_range (3 m) and max_range (5 m): half the quality.
+  const DepthScene far = LevelCamera(4.1f, 0.0f, 0, 0);
+  EXPECT_NEAR(ExpectedDetectionQuality({4.0, 0.0, 1.0}, chair, far.view, &far.depth, nullptr, options), 0.5, 1e-9);
+  // Its centre 26 px from the right image border: of the four sample columns (+-13, +-39 px) the
+  // rightmost is outside the image, (3/4)^2 of the quality.
+  const double u_edge_y = -320.5 / 525.0 * 2.5;  // world y of the image's right border at 2.5 m
+  EXPECT_NEAR(ExpectedDetectionQuality({2.5, u_edge_y + 0.125, 1.0}, chair, clear.view, &clear.depth, nullptr, options),
+              0.5625, 1e-9);
 }
 
 TEST(SemnavFusion, SameClassHypothesesCloserThanTheFootprintAllowsBecomeOne) {

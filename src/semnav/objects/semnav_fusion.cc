@@ -67,10 +67,13 @@ class SemnavFusion final : public FusionBackend {
     std::vector<char> hit(hypotheses_.size(), 0);
     const std::size_t existing = hypotheses_.size();
     for (const auto& [class_name, indices] : by_class) AssociateClass(frame, class_name, indices, weight, hit);
+    // A miss counts by the view's detection quality (visibility.h): a small, cut or half-hidden view
+    // of an object says less about its absence than a clear one.
     for (std::size_t h = 0; h < existing && weight > 0.0; ++h) {
-      if (!hit[h] && ExpectedVisible(hypotheses_[h].mean, frame.view, frame.depth, frame.grid, options_.visibility)) {
-        hypotheses_[h].log_odds += weight * options_.log_odds_miss;
-      }
+      if (hit[h]) continue;
+      const double quality = ExpectedDetectionQuality(hypotheses_[h].mean, hypotheses_[h].class_size, frame.view,
+                                                      frame.depth, frame.grid, options_.visibility);
+      hypotheses_[h].log_odds += weight * quality * options_.log_odds_miss;
     }
     for (Hypothesis& h : hypotheses_) {
       if (h.sightings >= options_.confirm_observations - 1e-9 && h.log_odds > 0.0) h.confirmed = true;
@@ -125,7 +128,10 @@ class SemnavFusion final : public FusionBackend {
       const projection::ObjectObservation& z = frame.observations[indices[i]];
       if (assignment[i] >= 0) {
         const int h = candidates[assignment[i]];
-        Update(hypotheses_[h], z, weight);
+        // Motion blur misplaces boxes; a blurred observation that lands where the hypothesis already
+        // is (within agree_chi2) is not misplaced and counts as a sharp one.
+        const bool agrees = cost(i, assignment[i]) < options_.blur_agree_chi2;
+        Update(hypotheses_[h], z, agrees ? 1.0 : weight);
         hit[h] = 1;
       } else if (weight > 0.0) {
         Create(z, weight);

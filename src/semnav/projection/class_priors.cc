@@ -1,11 +1,12 @@
 #include "semnav/projection/class_priors.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace semnav::projection {
 
-Eigen::Vector3d DefaultClassSize(const std::string& class_name) {
+std::optional<Eigen::Vector3d> KnownClassSize(const std::string& class_name) {
   static const std::map<std::string, Eigen::Vector3d> kSizes = {
       {"chair", {0.5, 0.5, 0.9}},        {"couch", {1.8, 0.8, 0.8}},   {"tv", {0.6, 0.15, 0.4}},
       {"dining table", {1.4, 0.8, 0.75}}, {"bed", {2.0, 1.5, 0.5}},      {"bottle", {0.08, 0.08, 0.25}},
@@ -16,7 +17,43 @@ Eigen::Vector3d DefaultClassSize(const std::string& class_name) {
       {"oven", {0.6, 0.6, 0.9}},         {"clock", {0.3, 0.05, 0.3}},   {"mouse", {0.1, 0.06, 0.04}},
   };
   const auto it = kSizes.find(class_name);
-  return it != kSizes.end() ? it->second : Eigen::Vector3d(0.4, 0.4, 0.4);
+  if (it == kSizes.end()) return std::nullopt;
+  return it->second;
+}
+
+Eigen::Vector3d DefaultClassSize(const std::string& class_name) {
+  return KnownClassSize(class_name).value_or(Eigen::Vector3d(0.4, 0.4, 0.4));
+}
+
+namespace {
+
+// Log-distance of `value` outside [lo, hi] in units of `sigma`; a truncated measurement is a lower
+// bound of the real extent, so only "too large" counts for it.
+double LogExcess(double value, double lo, double hi, bool truncated, double sigma) {
+  if (value > hi) return std::log(value / hi) / sigma;
+  if (value < lo && !truncated) return std::log(lo / std::max(value, 1e-9)) / sigma;
+  return 0.0;
+}
+
+}  // namespace
+
+double SizeImplausibility(const std::string& class_name, const msg::BoundingBox2D& box, double depth,
+                          const PinholeCamera& camera, const SizePlausibilityOptions& options) {
+  const std::optional<Eigen::Vector3d> size = KnownClassSize(class_name);
+  if (!options.enabled || !size || !(depth > 0.0)) return 0.0;
+  const double a = std::max(size->x(), size->y());
+  const double b = std::min(size->x(), size->y());
+  const double c = size->z();
+  const PinholeIntrinsics& k = camera.intrinsics();
+  const double width = box.size_x * depth / k.fx;
+  const double height = box.size_y * depth / k.fy;
+  const double m = options.border_px;
+  const bool cut_u = box.min_x() <= m || box.max_x() >= camera.width() - m;
+  const bool cut_v = box.min_y() <= m || box.max_y() >= camera.height() - m;
+  const double sigma = std::max(options.log_sigma, 1e-6);
+  const double ew = LogExcess(width, b, std::hypot(a, b), cut_u, sigma);
+  const double eh = LogExcess(height, c, c + a, cut_v, sigma);
+  return ew * ew + eh * eh;
 }
 
 void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position,

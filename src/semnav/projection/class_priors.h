@@ -13,14 +13,38 @@
 // face-on (0.8 m deep). The mixture's spread goes into the covariance along the ray.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
+#include "semnav/messages/image.h"
 #include "semnav/projection/observation.h"
 
 namespace semnav::projection {
 
 // Typical size (x along the object's yaw, y, z) of a COCO class, metres; a 0.4 m cube when unknown.
 Eigen::Vector3d DefaultClassSize(const std::string& class_name);
+// The same, nullopt for a class without a typical size.
+std::optional<Eigen::Vector3d> KnownClassSize(const std::string& class_name);
+
+// Metric size plausibility of a detection box at a candidate depth. A box of w x h pixels whose
+// content lies at depth z spans W = w z / f_x by H = h z / f_y metres (pinhole model). An upright
+// object with a typical footprint a x b (a >= b) and height c spans, from any yaw, a width between
+// b (seen end-on) and the footprint diagonal, and a height between c (seen level) and c + a (seen from
+// above, its top surface adds up to its length). A depth at which the box is far outside these
+// ranges is not the object's: an occluder in front of it (the box looks too small) or the
+// background behind a misplaced box (too large). Each dimension's log-distance outside its range is
+// normalised by the spread of real sizes (log_sigma); their sum of squares is a chi-square with
+// 2 dof. A box edge at the image border is truncated: that dimension can only be too large.
+struct SizePlausibilityOptions {
+  bool enabled = true;
+  double log_sigma = 0.3;   // real instances vary around the typical size by ~35 %
+  double max_chi2 = 9.21;   // chi-square 2 dof, 99 %: above, the depth is rejected
+  double border_px = 2.0;   // an edge this near the image border is truncated
+};
+
+// The chi-square value above (0 when plausible, or for a class without a typical size).
+double SizeImplausibility(const std::string& class_name, const msg::BoundingBox2D& box, double depth,
+                          const PinholeCamera& camera, const SizePlausibilityOptions& options);
 
 struct CentreShiftOptions {
   bool enabled = true;

@@ -18,6 +18,10 @@ std::string DepthLookupOptions::Validate() const {
     return "pixel_sigma/depth_sigma_*/model_sigma: must be >= 0";
   }
   if (!(cluster.bin_size > 0.0)) return "cluster.bin_size: must be > 0";
+  if (max_clusters < 1) return "max_clusters: must be >= 1";
+  if (!(size_plausibility.log_sigma > 0.0 && size_plausibility.max_chi2 > 0.0)) {
+    return "size_plausibility.log_sigma/max_chi2: must be > 0";
+  }
   return {};
 }
 
@@ -28,10 +32,13 @@ DepthLookupProjector::DepthLookupProjector(const DepthLookupOptions& options) : 
   gaussian_weights_ = g * g.t();
 }
 
-std::optional<double> DepthLookupProjector::LookupDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m) const {
+std::optional<double> DepthLookupProjector::LookupDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m,
+                                                       const DepthTest& plausible) const {
   SEMNAV_CHECK(depth_m.type() == CV_32FC1, "depth image must be CV_32FC1 metres");
-  return options_.method == DepthLookupOptions::Method::kGaussian ? GaussianDepth(box, depth_m)
-                                                                  : RobustMedianDepth(box, depth_m);
+  if (options_.method == DepthLookupOptions::Method::kRobustMedian) return RobustMedianDepth(box, depth_m, plausible);
+  const std::optional<double> z = GaussianDepth(box, depth_m);
+  if (z && plausible && !plausible(*z)) return std::nullopt;
+  return z;
 }
 
 std::optional<double> DepthLookupProjector::GaussianDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m) const {
@@ -57,8 +64,8 @@ std::optional<double> DepthLookupProjector::GaussianDepth(const msg::BoundingBox
   return depth_sum / weight_sum;
 }
 
-std::optional<double> DepthLookupProjector::RobustMedianDepth(const msg::BoundingBox2D& box,
-                                                             const cv::Mat& depth_m) const {
+std::optional<double> DepthLookupProjector::RobustMedianDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m,
+                                                             const DepthTest& plausible) const {
   const double hw = 0.5 * options_.central_fraction * box.size_x;
   const double hh = 0.5 * options_.central_fraction * box.size_y;
   const int u_begin = std::max(0, static_cast<int>(std::floor(box.center_x - hw)));
@@ -72,22 +79,37 @@ std::optional<double> DepthLookupProjector::RobustMedianDepth(const msg::Boundin
       if (Usable(row[u])) depths.push_back(row[u]);
     }
   }
-  if (static_cast<int>(depths.size()) < options_.min_valid_pixels) return std::nullopt;
-  const internal::DepthInterval object = internal::NearestDominantCluster(depths, options_.cluster);
-  std::vector<float> inliers;
-  for (float z : depths) {
-    if (object.Contains(z)) inliers.push_back(z);
+  // Peel depth clusters front to back: the nearest dominant one is the object unless its depth gives
+  // the box an implausible metric size (an occluder), then the next one behind it is tried.
+  for (int attempt = 0; attempt < options_.max_clusters; ++attempt) {
+    if (static_cast<int>(depths.size()) < options_.min_valid_pixels) return std::nullopt;
+    const internal::DepthInterval object = internal::NearestDominantCluster(depths, options_.cluster);
+    std::vector<float> inliers, behind;
+    for (float z : depths) {
+      if (object.Contains(z)) {
+        inliers.push_back(z);
+      } else if (z >= object.far) {
+        behind.push_back(z);
+      }
+    }
+    if (static_cast<int>(inliers.size()) >= options_.min_valid_pixels) {
+      auto middle = inliers.begin() + static_cast<std::ptrdiff_t>(inliers.size() / 2);
+      std::nth_element(inliers.begin(), middle, inliers.end());
+      if (!plausible || plausible(*middle)) return *middle;
+    }
+    depths = std::move(behind);
   }
-  if (static_cast<int>(inliers.size()) < options_.min_valid_pixels) return std::nullopt;
-  auto middle = inliers.begin() + static_cast<std::ptrdiff_t>(inliers.size() / 2);
-  std::nth_element(inliers.begin(), middle, inliers.end());
-  return *middle;
+  return std::nullopt;
 }
 
 std::optional<ObjectObservation> DepthLookupProjector::Project(const msg::Detection2D& detection,
                                                               const msg::DepthImage& depth,
                                                               const CameraView& view) const {
-  const std::optional<double> z = LookupDepth(detection.bbox, depth.depth_m);
+  const auto plausible = [&](double candidate) {
+    return SizeImplausibility(detection.class_name, detection.bbox, candidate, view.camera,
+                              options_.size_plausibility) <= options_.size_plausibility.max_chi2;
+  };
+  const std::optional<double> z = LookupDepth(detection.bbox, depth.depth_m, plausible);
   if (!z) return std::nullopt;
   const Eigen::Vector2d pixel(detection.bbox.center_x, detection.bbox.center_y);
   const Eigen::Vector3d p_camera = view.camera.BackProject(pixel, *z);  // seed 003 eq. 11

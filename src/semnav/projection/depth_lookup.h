@@ -6,10 +6,15 @@
 //  * kRobustMedian: the median of the valid depths of the box's central region after rejecting the
 //    background (nearest dominant depth mode, internal/depth_cluster.h). Survives a hole or a
 //    background pixel at the exact centre (a chair's backrest, a mug's handle gap).
+// Both depths are checked against the class's metric size (class_priors.h, SizePlausibility): a
+// depth at which the box would be far too small or too large for its class is an occluder or the
+// background, not the object. The robust median then tries the next depth cluster behind (up to
+// max_clusters, nearest first); a detection without a plausible depth projects nothing.
 // The pixel goes to the camera frame by seed 003 eq. 11 (PinholeCamera::BackProject) and to the world
 // by seed 000 eq. 8-9. Holes (0 / NaN) and depths outside [min_depth, max_depth] are skipped.
 
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -41,6 +46,8 @@ struct DepthLookupOptions {
   internal::DepthClusterOptions cluster;
   // The depth is the object's front surface: move the point to the estimated centre (class_priors.h).
   CentreShiftOptions centre_shift;
+  SizePlausibilityOptions size_plausibility;
+  int max_clusters = 3;  // kRobustMedian: depth clusters tried, nearest first, for a plausible size
 
   // Empty when valid, else what is wrong (field: reason).
   std::string Validate() const;
@@ -54,11 +61,15 @@ class DepthLookupProjector {
   std::optional<ObjectObservation> Project(const msg::Detection2D& detection, const msg::DepthImage& depth,
                                            const CameraView& view) const;
   // The depth (z along the optical axis, metres) the lookup assigns to the box, or nullopt.
-  std::optional<double> LookupDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m) const;
+  // `plausible` (may be empty: anything goes) accepts or rejects a candidate depth.
+  using DepthTest = std::function<bool(double)>;
+  std::optional<double> LookupDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m,
+                                    const DepthTest& plausible = {}) const;
 
  private:
   std::optional<double> GaussianDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m) const;
-  std::optional<double> RobustMedianDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m) const;
+  std::optional<double> RobustMedianDepth(const msg::BoundingBox2D& box, const cv::Mat& depth_m,
+                                          const DepthTest& plausible) const;
   bool Usable(float z) const { return std::isfinite(z) && z >= options_.min_depth && z <= options_.max_depth; }
 
   DepthLookupOptions options_;

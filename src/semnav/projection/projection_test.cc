@@ -57,7 +57,7 @@ TEST(DepthLookup, KnownDepthAndPoseLandOnTheKnownWorldPoint) {
   const Eigen::Vector3d target(4.0, 2.5, 0.4);
   const Eigen::Vector3d p_camera = view.T_world_camera().inverse() * target;
   const Eigen::Vector2d pixel = *view.camera.Project(p_camera);
-  const msg::Detection2D det = Box(pixel.x(), pixel.y(), 60, 80);
+  const msg::Detection2D det = Box(pixel.x(), pixel.y(), 120, 200);  // a chair-sized box at ~2.5 m
   for (const auto method : {DepthLookupOptions::Method::kGaussian, DepthLookupOptions::Method::kRobustMedian}) {
     DepthLookupOptions options;
     options.method = method;
@@ -74,14 +74,14 @@ TEST(DepthLookup, KnownDepthAndPoseLandOnTheKnownWorldPoint) {
 }
 
 TEST(DepthLookup, CentreShiftMovesTheSurfacePointBackByHalfTheMetricWidth) {
-  // Level camera at the origin looking along +x; a chair box 100 px wide at 2 m is 100 * 2 / 525 m
+  // Level camera at the origin looking along +x; a chair box 140 px wide at 2 m is 140 * 2 / 525 m
   // wide; a chair's footprint is square, so its centre is half that behind the surface.
   const CameraView view = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.5}, 0.0));
-  const msg::Detection2D det = Box(319.5, 239.5, 100, 100);
+  const msg::Detection2D det = Box(319.5, 239.5, 140, 240);
   const auto observation =
       DepthLookupProjector(DepthLookupOptions{}).Project(det, DepthWithObject(det, 2.0f, 5.0f, false), view);
   ASSERT_TRUE(observation.has_value());
-  EXPECT_NEAR(observation->position.x(), 2.0 + 0.5 * 100.0 * 2.0 / 525.0, 1e-9);
+  EXPECT_NEAR(observation->position.x(), 2.0 + 0.5 * 140.0 * 2.0 / 525.0, 1e-9);
   EXPECT_NEAR(observation->position.y(), 0.0, 1e-9);
   // More uncertain along the ray than across it.
   EXPECT_GT(observation->covariance(0, 0), observation->covariance(1, 1));
@@ -125,6 +125,47 @@ TEST(DepthLookup, RobustMedianPrefersTheNearObjectOverAFartherMajority) {
   depth(cv::Rect(0, 0, 640, 480)).colRange(275, 295).setTo(1.5f);  // 20 of the 50 central columns
   const DepthLookupProjector robust{DepthLookupOptions{}};
   EXPECT_NEAR(*robust.LookupDepth({285, 240, 100, 100}, depth), 1.5, 1e-6);
+}
+
+TEST(SizePlausibility, ABoxTooSmallOrTooLargeForItsClassAtThatDepthIsRejected) {
+  // A bed (typical 2.0 x 1.5 x 0.5 m) box of 300 x 120 px: at 4 m it spans 2.29 x 0.91 m (inside
+  // [1.5, 2.5] x [0.5, 2.5]); at 1 m 0.57 x 0.23 m: (ln(1.5 / 0.57) / 0.3)^2 + (ln(0.5 / 0.23) / 0.3)^2.
+  const PinholeCamera camera = TestCamera();
+  const SizePlausibilityOptions options;
+  const msg::BoundingBox2D bed{320, 240, 300, 120};
+  EXPECT_EQ(SizeImplausibility("bed", bed, 4.0, camera, options), 0.0);
+  const double w = 300.0 / 525.0, h = 120.0 / 525.0;
+  const double expected = std::pow(std::log(1.5 / w) / 0.3, 2) + std::pow(std::log(0.5 / h) / 0.3, 2);
+  EXPECT_NEAR(SizeImplausibility("bed", bed, 1.0, camera, options), expected, 1e-9);
+  EXPECT_GT(expected, options.max_chi2);
+  // Cut by the left image border, its width is a lower bound: only the height counts.
+  const msg::BoundingBox2D cut{150, 240, 300, 120};
+  EXPECT_NEAR(SizeImplausibility("bed", cut, 1.0, camera, options), std::pow(std::log(0.5 / h) / 0.3, 2), 1e-9);
+  // Too large: a cup box of 300 x 120 px at 4 m.
+  EXPECT_GT(SizeImplausibility("cup", bed, 4.0, camera, options), options.max_chi2);
+  // A class without a typical size is never rejected.
+  EXPECT_EQ(SizeImplausibility("unicorn", bed, 1.0, camera, options), 0.0);
+}
+
+TEST(DepthLookup, AnOccluderThatMakesTheBoxImplausiblySmallIsSkippedForTheObjectBehind) {
+  // A bed box whose central region is 70 % a post at 1 m (the nearest dominant depth) and 30 % the
+  // bed at 4 m: at 1 m the box would be a 0.57 m bed, so the lookup takes the cluster behind it.
+  const CameraView view = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.9}, 0.0));
+  const msg::Detection2D det = Box(319.5, 239.5, 300, 120, "bed");
+  msg::DepthImage depth;
+  depth.depth_m = cv::Mat(480, 640, CV_32FC1, cv::Scalar(4.0f));
+  depth.depth_m.colRange(250, 355).setTo(1.0f);  // 105 of the 150 central columns
+  DepthLookupOptions options;
+  options.centre_shift.enabled = false;
+  const auto observation = DepthLookupProjector(options).Project(det, depth, view);
+  ASSERT_TRUE(observation.has_value());
+  EXPECT_NEAR(observation->position.x(), 4.0, 1e-6);
+  // Without the size test the post wins; with nothing plausible behind it, no observation.
+  options.size_plausibility.enabled = false;
+  EXPECT_NEAR(DepthLookupProjector(options).Project(det, depth, view)->position.x(), 1.0, 1e-6);
+  options.size_plausibility.enabled = true;
+  depth.depth_m.setTo(1.0f);
+  EXPECT_FALSE(DepthLookupProjector(options).Project(det, depth, view).has_value());
 }
 
 TEST(FloorRay, KnownPixelsHitTheHandComputedFloorPoints) {
