@@ -81,6 +81,10 @@ Table RbpfTable(RbpfOptions* o) {
           {"seed", Set(&o->seed)}};
 }
 
+Table OdometryTable(OdometryInterpolationOptions* o) {
+  return {{"interpolate", Set(&o->enabled)}, {"laser_latency", Set(&o->laser_latency)}, {"max_gap", Set(&o->max_gap)}};
+}
+
 Error At(const std::filesystem::path& path, const YAML::Node& node, const std::string& key, const std::string& what) {
   return MakeError(ErrorCode::kParseError, what).WithFile(path.string()).WithLine(node.Mark().line + 1).WithField(key);
 }
@@ -126,12 +130,14 @@ Result<SlamConfig> ReadSlamConfig(const std::filesystem::path& path, const SlamC
       status = ApplySection(path, key, kv.second, GraphTable(&config.graph));
     } else if (key == "rbpf") {
       status = ApplySection(path, key, kv.second, RbpfTable(&config.rbpf));
+    } else if (key == "odometry") {
+      status = ApplySection(path, key, kv.second, OdometryTable(&config.odometry));
     } else {
-      return At(path, kv.first, key, "unknown key (expected mode, graph or rbpf)");
+      return At(path, kv.first, key, "unknown key (expected mode, graph, rbpf or odometry)");
     }
     if (!status.ok()) return status.error();
   }
-  for (Status s : {config.graph.Validate(), config.rbpf.Validate()}) {
+  for (Status s : {config.graph.Validate(), config.rbpf.Validate(), config.odometry.Validate()}) {
     if (!s.ok()) {
       Error e = s.error();
       e.file = path.string();

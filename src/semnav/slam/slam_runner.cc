@@ -87,11 +87,22 @@ SlamRunResult RunSlamOnLog(const std::filesystem::path& log, const SlamConfig& c
   io::CarmenReaderOptions options;
   if (range_max > 0.0) options.flaser_range_max = range_max;
   io::CarmenReader reader(log, options);
-  const ScanSource next = [&reader, &record]() -> const io::CarmenLaser* {
-    while (reader.Next(&record)) {
-      if (IsScanWithOdometry(record)) return &record.laser;
+  OdometryInterpolator interpolator(config.odometry);
+  io::CarmenLaser current;
+  bool at_end = false;
+  const ScanSource next = [&]() -> const io::CarmenLaser* {
+    while (!interpolator.Pop(&current)) {
+      if (at_end) return nullptr;
+      if (!reader.Next(&record)) {
+        at_end = true;
+        interpolator.Flush();
+      } else if (record.type == io::CarmenRecordType::kOdometry) {
+        interpolator.AddOdometry(record.odometry.header.stamp, record.odometry.pose);
+      } else if (IsScanWithOdometry(record)) {
+        interpolator.AddScan(record.laser);
+      }
     }
-    return nullptr;
+    return &current;
   };
   return Run(next, total, config, progress);
 }

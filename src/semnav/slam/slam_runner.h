@@ -11,6 +11,7 @@
 #include "semnav/grid/occupancy_grid.h"
 #include "semnav/io/carmen_log.h"
 #include "semnav/slam/graph_slam.h"
+#include "semnav/slam/odometry_interpolator.h"
 #include "semnav/slam/rbpf.h"
 
 namespace semnav::slam {
@@ -26,6 +27,8 @@ struct SlamConfig {
   SlamMode mode = SlamMode::kGraph;
   GraphSlamOptions graph;
   RbpfOptions rbpf;
+  // Logs read from a file: each scan's odometry at its own time (odometry_interpolator.h).
+  OdometryInterpolationOptions odometry;
 };
 
 struct SlamRunResult {
