@@ -59,7 +59,7 @@ int Run(const Args& args) {
     if (done == total) std::fprintf(stderr, "\n");
   };
   // Streamed: the log is read scan by scan, never held whole (peak memory).
-  const slam::SlamRunResult result = slam::RunSlamOnLog(args.log, config, progress);
+  const slam::SlamRunResult result = slam::RunSlamOnLog(args.log, config, progress, slam::MapOutput::kMessage);
   slam::WriteSlamOutputs(result, args.out, args.trajectory).ThrowIfError();
   fmt::print("mode: {}\nscans: {}\nintegrated scans: {}\n{}\ncpu time: {:.2f} s\npeak memory: {:.1f} MB\n",
              slam::SlamModeName(config.mode), result.scans, result.integrated_scans, result.details, CpuSeconds(),

@@ -70,12 +70,13 @@ ScanInsertionStats InsertScan(const msg::LaserScan& scan, const Pose2& T_map_las
     hi = hi.cwiseMax(end);
   }
   if (beams.empty()) return stats;
-  grid->EnsureContains(lo, hi);
+  if (options.grow_grid) grid->EnsureContains(lo, hi);
   // One batch per scan: hits first, so a wall cell grazed by a neighbouring beam stays occupied.
   grid->BeginUpdateBatch();
   for (const Beam& beam : beams) {
     if (!beam.hit) continue;
-    grid->UpdateOncePerBatch(grid->WorldToCell(beam.end), grid->options().hit_log_odds);
+    const CellIndex end_cell = grid->WorldToCell(beam.end);
+    if (grid->Contains(end_cell)) grid->UpdateOncePerBatch(end_cell, grid->options().hit_log_odds);
     ++stats.hits;
   }
   const float miss = grid->options().miss_log_odds;

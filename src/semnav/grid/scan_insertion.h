@@ -22,6 +22,9 @@ struct ScanInsertionOptions {
   double no_return_clear_distance = 5.0;
   // Hits farther than this are treated as no-return (long readings are noisy and smear walls).
   double max_hit_range = 40.0;
+  // Grow the grid to cover the scan. false: cells outside the grid's bounds are skipped, so a large
+  // map can be built tile by tile (every cell gets the same updates in the same order either way).
+  bool grow_grid = true;
 };
 
 struct ScanInsertionStats {

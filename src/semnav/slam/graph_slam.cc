@@ -187,15 +187,4 @@ std::vector<Pose2> GraphSlam::Trajectory() const {
   return poses;
 }
 
-grid::OccupancyGrid GraphSlam::BuildMap() const {
-  const Impl& m = *impl_;
-  grid::OccupancyGridOptions map_options = m.options.map;
-  map_options.resolution = m.options.resolution;
-  grid::OccupancyGrid map(map_options);
-  grid::ScanInsertionOptions insertion = m.options.insertion;
-  insertion.max_hit_range = m.options.max_range;
-  for (const Impl::Node& node : m.nodes) grid::InsertScan(node.scan, m.graph.pose(node.vertex), insertion, &map);
-  return map;
-}
-
 }  // namespace semnav::slam

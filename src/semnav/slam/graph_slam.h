@@ -24,6 +24,7 @@
 #include "semnav/grid/occupancy_grid.h"
 #include "semnav/grid/scan_insertion.h"
 #include "semnav/messages/laser_scan.h"
+#include "semnav/messages/occupancy_grid.h"
 #include "semnav/slam/likelihood_field.h"
 #include "semnav/slam/pose_graph.h"
 #include "semnav/slam/scan_matcher.h"
@@ -117,8 +118,11 @@ class GraphSlam {
 
   // T_map_base_link of every scan added, in order.
   std::vector<Pose2> Trajectory() const;
-  // Occupancy grid from the node scans at their optimised poses.
+  // Occupancy grid from the node scans at their optimised poses, sized once to their footprint.
   grid::OccupancyGrid BuildMap() const;
+  // The same map exported (ToMessage()), built tile by tile: never more than one tile of log-odds
+  // cells in memory besides the message (a 300 m map at 5 cm is 0.3 GB as a grid, 34 MB as a message).
+  msg::OccupancyGrid BuildMapMessage(int tile_cells = 2048) const;
   const GraphSlamStats& stats() const { return stats_; }
 
  private:

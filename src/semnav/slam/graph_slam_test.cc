@@ -115,6 +115,25 @@ TEST(SlamCommand, ALogWithoutScansIsAClearErrorAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "traj.txt"));
 }
 
+// The tiled export (what `semnav slam` writes, lean for big logs) is the grid's export, cell for cell.
+TEST(GraphSlam, TiledMapMessageEqualsTheGridsExport) {
+  SEMNAV_REQUIRE_SHARED_DATA(shared);
+  std::vector<io::CarmenLaser> scans = io::LoadScans(shared / "datasets/laser/intel/intel.clf.gz");
+  scans.resize(300);
+  GraphSlam slam(GraphSlamOptions{});
+  for (const auto& s : scans) slam.AddScan(s.scan, s.odom_pose);
+  slam.Finish();
+  const msg::OccupancyGrid whole = slam.BuildMap().ToMessage();
+  const msg::OccupancyGrid tiled = slam.BuildMapMessage(/*tile_cells=*/97);  // many tiles, ragged edges
+  ASSERT_EQ(tiled.info.width, whole.info.width);
+  ASSERT_EQ(tiled.info.height, whole.info.height);
+  ASSERT_GT(whole.info.width, 3u * 97u);
+  EXPECT_TRUE(tiled.info.origin.ToPose2().isApprox(whole.info.origin.ToPose2(), 1e-12));
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < whole.data.size(); ++i) differing += whole.data[i] != tiled.data[i] ? 1 : 0;
+  EXPECT_EQ(differing, 0u);
+}
+
 TEST(Rbpf, IsDeterministicUnderASeed) {
   SEMNAV_REQUIRE_SHARED_DATA(shared);
   std::vector<io::CarmenLaser> scans = io::LoadScans(shared / "datasets/laser/intel/intel.clf.gz");

@@ -77,6 +77,7 @@ class Rbpf {
   std::vector<Pose2> Trajectory() const;
   // The best particle's map.
   grid::OccupancyGrid BuildMap() const;
+  msg::OccupancyGrid BuildMapMessage() const { return BuildMap().ToMessage(); }
   const RbpfStats& stats() const { return stats_; }
 
  private:

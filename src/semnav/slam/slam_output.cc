@@ -16,12 +16,16 @@ Status WriteSlamOutputs(const SlamRunResult& result, const std::filesystem::path
   for (std::size_t i = 0; i < result.stamps.size(); ++i) {
     poses.push_back({result.stamps[i], Pose3::FromPose2(result.trajectory[i])});
   }
-  const msg::OccupancyGrid grid = result.map.ToMessage();
-  const cv::Mat preview = io::MapSaverImage(grid);
+  // The message built tile by tile (MapOutput::kMessage) when there is one; the grid's export otherwise.
+  msg::OccupancyGrid exported;
+  if (result.map_message.data.empty()) exported = result.map.ToMessage();
+  const msg::OccupancyGrid& grid = result.map_message.data.empty() ? exported : result.map_message;
   std::filesystem::path png = map_yaml;
   png.replace_extension(".png");
   if (Status s = io::WriteTumTrajectory(trajectory, poses); !s.ok()) return s;
   if (Status s = io::WriteMapServerMap(map_yaml, grid); !s.ok()) return s;
+  // After the PGM, so its image and encoding buffer are freed before the preview's are made.
+  const cv::Mat preview = io::MapSaverImage(grid);
   return WriteFileAtomically(png, [&preview](const std::filesystem::path& tmp) -> Status {
     if (!cv::imwrite(tmp.string(), preview)) return MakeError(ErrorCode::kIoError, "cannot write PNG").WithFile(tmp.string());
     return Status::Ok();

@@ -22,7 +22,7 @@ using ScanSource = std::function<const io::CarmenLaser*()>;
 
 template <typename Engine>
 void Feed(Engine& engine, const ScanSource& next, int total, const std::function<void(int, int)>& progress,
-          SlamRunResult* result) {
+          MapOutput output, SlamRunResult* result) {
   int done = 0;
   while (const io::CarmenLaser* s = next()) {
     engine.AddScan(s->scan, s->odom_pose);
@@ -33,23 +33,27 @@ void Feed(Engine& engine, const ScanSource& next, int total, const std::function
   engine.Finish();
   result->scans = done;
   result->trajectory = engine.Trajectory();
-  result->map = engine.BuildMap();
+  if (output == MapOutput::kGrid) {
+    result->map = engine.BuildMap();
+  } else {
+    result->map_message = engine.BuildMapMessage();
+  }
 }
 
 SlamRunResult Run(const ScanSource& next, int total, const SlamConfig& config,
-                  const std::function<void(int, int)>& progress) {
+                  const std::function<void(int, int)>& progress, MapOutput output) {
   SlamRunResult result;
   result.stamps.reserve(static_cast<std::size_t>(total));
   if (config.mode == SlamMode::kGraph) {
     GraphSlam slam(config.graph);
-    Feed(slam, next, total, progress, &result);
+    Feed(slam, next, total, progress, output, &result);
     const GraphSlamStats& s = slam.stats();
     result.integrated_scans = s.nodes;
     result.details = fmt::format("submaps {}, loop closures {} of {} searches, front-end rescues {}, optimisations {}, submap memory {} MB",
                                  s.submaps, s.loop_closures, s.loop_searches, s.rescues, s.optimizations, s.submap_bytes >> 20);
   } else {
     Rbpf slam(config.rbpf);
-    Feed(slam, next, total, progress, &result);
+    Feed(slam, next, total, progress, output, &result);
     const RbpfStats& s = slam.stats();
     result.integrated_scans = s.updates;
     result.details = fmt::format("particles {}, resamplings {}, map tiles {} ({} MB)", s.particles, s.resamplings,
@@ -65,15 +69,15 @@ bool IsScanWithOdometry(const io::CarmenRecord& record) {
 }  // namespace
 
 SlamRunResult RunSlam(const std::vector<io::CarmenLaser>& scans, const SlamConfig& config,
-                      const std::function<void(int, int)>& progress) {
+                      const std::function<void(int, int)>& progress, MapOutput output) {
   if (scans.empty()) throw SemnavError(MakeError(ErrorCode::kInvalidArgument, std::string("the log has ") + kNoScans));
   std::size_t i = 0;
   const ScanSource next = [&scans, &i]() -> const io::CarmenLaser* { return i < scans.size() ? &scans[i++] : nullptr; };
-  return Run(next, static_cast<int>(scans.size()), config, progress);
+  return Run(next, static_cast<int>(scans.size()), config, progress, output);
 }
 
 SlamRunResult RunSlamOnLog(const std::filesystem::path& log, const SlamConfig& config,
-                           const std::function<void(int, int)>& progress) {
+                           const std::function<void(int, int)>& progress, MapOutput output) {
   int total = 0;
   io::CarmenRecord record;
   double range_max = 0.0;
@@ -104,7 +108,7 @@ SlamRunResult RunSlamOnLog(const std::filesystem::path& log, const SlamConfig& c
     }
     return &current;
   };
-  return Run(next, total, config, progress);
+  return Run(next, total, config, progress, output);
 }
 
 }  // namespace semnav::slam

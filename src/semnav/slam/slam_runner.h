@@ -31,10 +31,17 @@ struct SlamConfig {
   OdometryInterpolationOptions odometry;
 };
 
+// What RunSlam* builds as the map.
+enum class MapOutput {
+  kGrid,     // SlamRunResult::map, the log-odds grid (what the rest of semnav consumes)
+  kMessage,  // only SlamRunResult::map_message, built tile by tile (big logs: the grid costs 9 B/cell)
+};
+
 struct SlamRunResult {
   std::vector<Pose2> trajectory;  // T_map_base_link of every scan, in input order
   std::vector<Time> stamps;       // the scans' header stamps (ipc_timestamp), same order
-  grid::OccupancyGrid map{grid::OccupancyGridOptions{}};
+  grid::OccupancyGrid map{grid::OccupancyGridOptions{}};  // MapOutput::kGrid (else empty)
+  msg::OccupancyGrid map_message;                         // MapOutput::kMessage (else empty)
   int scans = 0;
   int integrated_scans = 0;       // nodes (graph) / filter updates (rbpf)
   std::string details;            // one line of mode-specific counters
@@ -42,12 +49,12 @@ struct SlamRunResult {
 
 // `progress(done, total)` is called every few hundred scans. Throws SemnavError when `scans` is empty.
 SlamRunResult RunSlam(const std::vector<io::CarmenLaser>& scans, const SlamConfig& config,
-                      const std::function<void(int, int)>& progress = {});
+                      const std::function<void(int, int)>& progress = {}, MapOutput output = MapOutput::kGrid);
 
 // The same over a CARMEN log, streamed: scans are read one at a time (a counting pass first gives
 // the total for the progress), so the log is never held in memory. Throws SemnavError naming the
 // file when it has no laser scans with odometry.
 SlamRunResult RunSlamOnLog(const std::filesystem::path& log, const SlamConfig& config,
-                           const std::function<void(int, int)>& progress = {});
+                           const std::function<void(int, int)>& progress = {}, MapOutput output = MapOutput::kGrid);
 
 }  // namespace semnav::slam
