@@ -7,6 +7,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)  # libpng directly: io/png.cc says why
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
 if(SEMNAV_BUILD_TESTS)
@@ -26,4 +27,4 @@ target_link_libraries(semnav_opencv INTERFACE ${OpenCV_LIBS})
 
 set(SEMNAV_DEPENDENCIES
   Eigen3::Eigen semnav_opencv yaml-cpp nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog
-  ZLIB::ZLIB semnav_octomap Threads::Threads)
+  ZLIB::ZLIB PNG::PNG semnav_octomap Threads::Threads)

@@ -20,6 +20,8 @@ struct SimArgs {
   std::string route;
   double duration = 0.0;
   bool no_images = false;
+  bool no_rgb = false;
+  bool depth_only_with_detections = false;
   bool no_mono = false;
   bool no_rgbd = false;
 };
@@ -38,6 +40,8 @@ int RunSim(const SimArgs& args) {
   options.seed = args.seed;
   options.duration = args.duration;
   options.write_images = !args.no_images;
+  options.write_rgb = !args.no_rgb;
+  options.depth_only_with_detections = args.depth_only_with_detections;
   options.mono = !args.no_mono;
   options.rgbd = !args.no_rgbd;
   if (!args.route.empty()) options.route = sim::LoadRoute(args.route).ValueOrThrow();
@@ -73,6 +77,11 @@ SEMNAV_COMMAND(CommandSpec{
       app.add_option("--duration", args->duration, "Stop after this many simulated seconds (0 = end of the route)")
           ->check(CLI::NonNegativeNumber);
       app.add_flag("--no-images", args->no_images, "Write no PNG images (detections, poses and logs still)");
+      app.add_flag("--no-rgb", args->no_rgb,
+                   "Neither render nor write colour images (depth, detections and logs still): a faster run for "
+                   "tools that read only depth and detections, such as build-map");
+      app.add_flag("--depth-only-with-detections", args->depth_only_with_detections,
+                   "Write a depth image only for frames with at least one detection");
       app.add_flag("--no-mono", args->no_mono, "Leave out the monocular camera");
       app.add_flag("--no-rgbd", args->no_rgbd, "Leave out the RGB-D camera");
       return [args] { return RunSim(*args); };

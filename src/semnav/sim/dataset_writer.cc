@@ -2,9 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "semnav/core/atomic_file.h"
+#include "semnav/io/png.h"
 #include "semnav/sim/internal/ground_truth_files.h"
 
 namespace semnav::sim {
@@ -17,17 +16,6 @@ json PoseJson(const Pose2& p) { return json::array({p.x(), p.y(), p.theta()}); }
 json Pose3Json(const Pose3& p) {
   const Eigen::Quaterniond& q = p.rotation();
   return json::array({p.translation().x(), p.translation().y(), p.translation().z(), q.x(), q.y(), q.z(), q.w()});
-}
-
-Status WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
-  return WriteFileAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
-    // Fast PNG compression: the images are flat-shaded and compress well anyway.
-    if (!cv::imwrite(temporary.string(), image,
-                     {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE})) {
-      return MakeError(ErrorCode::kIoError, "cannot write the image").WithFile(path.string());
-    }
-    return Status::Ok();
-  });
 }
 
 // TUM depth PNGs: 16-bit, 5000 units per metre, 0 = no depth.
@@ -100,10 +88,10 @@ Status DatasetWriter::AddFrame(const std::string& camera, const CameraSpec& spec
   const std::string depth_name = "depth/" + stamp + ".png";
   const bool has_depth = frame.depth_m != nullptr;
   if (frame.bgr) {
-    if (Status s = WriteImage(root_ / camera / rgb_name, *frame.bgr); !s.ok()) return s;
+    if (Status s = io::WritePng(root_ / camera / rgb_name, *frame.bgr); !s.ok()) return s;
   }
   if (has_depth) {
-    if (Status s = WriteImage(root_ / camera / depth_name, TumDepth(*frame.depth_m)); !s.ok()) return s;
+    if (Status s = io::WritePng(root_ / camera / depth_name, TumDepth(*frame.depth_m)); !s.ok()) return s;
   }
   // A camera has depth when any frame wrote some (a light run writes depth only for some frames).
   text.has_depth = text.has_depth || has_depth;
