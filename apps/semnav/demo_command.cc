@@ -10,7 +10,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 
 #include "command.h"
 #include "demo_pipeline.h"
@@ -18,6 +17,7 @@
 #include "semnav/core/atomic_file.h"
 #include "semnav/core/polygon.h"
 #include "semnav/grid/distance_transform.h"
+#include "semnav/io/png.h"
 #include "semnav/nav/navigation_render.h"
 #include "semnav/nav/rooms_json.h"
 #include "semnav/nav/semantic_map.h"
@@ -97,10 +97,7 @@ demo::CommandOutcome AnswerCommand(const std::string& command, int index, const 
   outcome.goal_clearance_m = context.map->Contains(goal_cell) ? context.distance_to_occupied.at<float>(goal_cell.y, goal_cell.x) : 0.0;
   const cv::Mat picture = nav::RenderNavigation(*context.semantic_map, &*result);
   outcome.picture = fmt::format("command_{}.png", index + 1);
-  WriteFileAtomically(out / outcome.picture, [&](const fs::path& tmp) -> Status {
-    if (!cv::imwrite(tmp.string(), picture)) return MakeError(ErrorCode::kIoError, "cannot write PNG").WithFile(tmp.string());
-    return Status::Ok();
-  }).ThrowIfError();
+  io::WritePng(out / outcome.picture, picture).ThrowIfError();
   spdlog::info("  \"{}\" -> {}, path {:.1f} m, {}; goal {:.2f} m from it, robot ended {:.2f} m from it", command,
                result->target.is_room ? "room " + result->target.room : result->target.id, result->path.length_m,
                outcome.drive.arrived ? "arrived" : "did NOT arrive", outcome.goal_to_object_m, outcome.end_to_object_m);

@@ -5,11 +5,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "command.h"
 #include "semnav/core/atomic_file.h"
+#include "semnav/io/png.h"
 #include "semnav/nav/navigation_render.h"
 #include "semnav/nav/navigator.h"
 
@@ -70,10 +70,7 @@ int Run(const NavigateArgs& args) {
   }
   if (!args.out_png.empty()) {
     const cv::Mat image = nav::RenderNavigation(map, &result);
-    WriteFileAtomically(args.out_png, [&image](const std::filesystem::path& tmp) -> Status {
-      if (!cv::imwrite(tmp.string(), image)) return MakeError(ErrorCode::kIoError, "cannot write the image");
-      return Status::Ok();
-    }).ThrowIfError();
+    io::WritePng(args.out_png, image).ThrowIfError();
   }
   fmt::print("command: {}\ntarget: {}\ngoal: [{:.2f}, {:.2f}, {:.3f}]\npath: {} poses, {:.2f} m (grid path {:.2f} m), "
              "planned in {:.1f} ms\n",

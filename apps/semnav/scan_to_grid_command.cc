@@ -6,11 +6,10 @@
 
 #include <chrono>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 
 #include "command.h"
-#include "semnav/core/atomic_file.h"
 #include "semnav/io/map_server.h"
+#include "semnav/io/png.h"
 #include "semnav/io/raw_odometry_map.h"
 
 namespace semnav::cli {
@@ -52,12 +51,7 @@ int Run(const ScanToGridArgs& args) {
   const std::filesystem::path yaml(args.out);
   const cv::Mat preview = io::MapPreviewImage(message, map.trajectory);
   // The preview first, then map_server's pgm and, last, the yaml that refers to it.
-  WriteFileAtomically(PreviewPath(yaml), [&](const std::filesystem::path& temporary) -> Status {
-    if (!cv::imwrite(temporary.string(), preview)) {
-      return MakeError(ErrorCode::kIoError, "cannot write PNG").WithFile(PreviewPath(yaml).string());
-    }
-    return Status::Ok();
-  }).ThrowIfError();
+  io::WritePng(PreviewPath(yaml), preview).ThrowIfError();
   io::WriteMapServerMap(yaml, message).ThrowIfError();
 
   const auto counts = map.grid.CountStates();

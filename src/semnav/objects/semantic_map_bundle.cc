@@ -1,10 +1,9 @@
 #include "semnav/objects/semantic_map_bundle.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 
-#include "semnav/core/atomic_file.h"
 #include "semnav/io/map_server.h"
+#include "semnav/io/png.h"
 #include "semnav/objects/objects_json.h"
 
 namespace semnav::objects {
@@ -22,12 +21,7 @@ Status WriteContents(const fs::path& folder, const SemanticMapBundle& bundle, co
   if (Status s = io::WriteMapServerMap(folder / "map.yaml", bundle.grid); !s) return s;
   if (Status s = WriteObjectsJson(folder / "objects.json", bundle.objects); !s) return s;
   const cv::Mat picture = RenderSemanticMap(bundle.grid, bundle.objects.objects, render);
-  return WriteFileAtomically(folder / "semantic_map.png", [&](const fs::path& temporary) -> Status {
-    if (!cv::imwrite(temporary.string(), picture)) {
-      return MakeError(ErrorCode::kIoError, "cannot write image").WithFile(temporary.string());
-    }
-    return Status::Ok();
-  });
+  return io::WritePng(folder / "semantic_map.png", picture);
 }
 
 }  // namespace

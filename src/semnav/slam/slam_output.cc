@@ -1,9 +1,7 @@
 #include "semnav/slam/slam_output.h"
 
-#include <opencv2/imgcodecs.hpp>
-
-#include "semnav/core/atomic_file.h"
 #include "semnav/io/map_server.h"
+#include "semnav/io/png.h"
 #include "semnav/io/tum_trajectory.h"
 
 namespace semnav::slam {
@@ -22,10 +20,7 @@ Status WriteSlamOutputs(const SlamRunResult& result, const std::filesystem::path
   png.replace_extension(".png");
   if (Status s = io::WriteTumTrajectory(trajectory, poses); !s.ok()) return s;
   if (Status s = io::WriteMapServerMap(map_yaml, grid); !s.ok()) return s;
-  return WriteFileAtomically(png, [&preview](const std::filesystem::path& tmp) -> Status {
-    if (!cv::imwrite(tmp.string(), preview)) return MakeError(ErrorCode::kIoError, "cannot write PNG").WithFile(tmp.string());
-    return Status::Ok();
-  });
+  return io::WritePng(png, preview);
 }
 
 }  // namespace semnav::slam
