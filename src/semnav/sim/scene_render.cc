@@ -161,11 +161,20 @@ void Scene::Render(const PinholeCamera& camera, const Pose3& T_world_camera, boo
   out.visible_pixels.assign(boxes_.size(), 0);
   out.unoccluded_pixels.assign(boxes_.size(), 0);
   const internal::RasterTarget target{k, inverse_far, inverse_depth.data(), out.ids.ptr<int>(0), face.data()};
+  // The four side planes of the view frustum (unit inward normals through the optical centre): a
+  // box whose bounding sphere lies wholly outside one of them is skipped. Most of the building is
+  // beside or behind the camera, and each such box still cost a scan over its rows.
+  const std::array<Eigen::Vector3d, 4> side_normals = {
+      Eigen::Vector3d(k.fx, 0.0, k.cx + 0.5).normalized(), Eigen::Vector3d(-k.fx, 0.0, w - 0.5 - k.cx).normalized(),
+      Eigen::Vector3d(0.0, k.fy, k.cy + 0.5).normalized(), Eigen::Vector3d(0.0, -k.fy, h - 0.5 - k.cy).normalized()};
   for (std::size_t b = 0; b < boxes_.size(); ++b) {
     const SceneBox& box = boxes_[b];
     const Eigen::Vector3d c = T_camera_world * box.center;
     const double radius = box.half.norm();
     if (c.norm() - radius > far || c.z() < -radius) continue;
+    if (std::any_of(side_normals.begin(), side_normals.end(), [&](const Eigen::Vector3d& n) { return n.dot(c) < -radius; })) {
+      continue;
+    }
     internal::RasterizeBox(target, box, T_camera_world, o, static_cast<int>(b), &out.unoccluded_pixels[b]);
   }
   for (std::size_t i = 0; i < n; ++i) z[i] = inverse_depth[i] > 0.0f ? 1.0f / inverse_depth[i] : 0.0f;
