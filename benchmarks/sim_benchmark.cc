@@ -1,6 +1,11 @@
 // What the simulator costs: the built-in world's whole route with and without images (wall-clock and
 // process CPU seconds, per stage), plus the per-call cost of a laser scan and of rendering each
 // camera. Plain main(); prints a table. Usage: sim_benchmark [OUT_TMP_DIR]
+//
+// Target (issue 4): the built-in world's whole route in <= 20 s on one core. Measured 2026-12-13 on
+// the shared 2-core VM (load ~3 from other builds), RelWithDebInfo -O2: with images 17.9 CPU s
+// (19.9 s wall; render 7.4, write 11.7), without images 5.7 CPU s. Before libpng with a fixed
+// filter (io/png.h) and frustum culling: 31.3 CPU s with images.
 
 #include <fmt/format.h>
 
