@@ -84,6 +84,20 @@ struct Rbpf::Impl {
     }
     return sum / options.likelihood_gain;
   }
+  // log p(x | x_{t-1}, u) up to a constant shared by all particles: a Gaussian on x relative to the
+  // noise-free prediction, in its frame, with the alpha spreads of the whole increment (translation
+  // noise along and across, rotation noise on the heading). Table 5.5's rot-trans-rot density instead is
+  // ill-posed for turns on the spot (rot1 = atan2 of a near-zero displacement), which made the
+  // weights of rotation updates random and resampled the filter at almost every update.
+  double MotionLogDensity(const Pose2& x, const Pose2& predicted, const Pose2& increment) const {
+    const OdometryMotionModelOptions& a = options.motion;
+    const double t2 = increment.translation().squaredNorm();
+    const double r2 = WrapAngle(increment.theta()) * WrapAngle(increment.theta());
+    const double st = std::max(a.min_translation_stddev, std::sqrt(a.alpha3 * t2 + a.alpha4 * r2));
+    const double sr = std::max(a.min_rotation_stddev, std::sqrt(a.alpha1 * r2 + a.alpha2 * t2));
+    const Pose2 d = predicted.between(x);
+    return -0.5 * (d.translation().squaredNorm() / (st * st) + WrapAngle(d.theta()) * WrapAngle(d.theta()) / (sr * sr));
+  }
   Pose2 HillClimb(const internal::TiledMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& start,
                   double* score) const;
   void UpdateParticle(Particle& p, const Pose2& odom_from, const Pose2& odom_to, const msg::LaserScan& scan,
@@ -125,9 +139,15 @@ Pose2 Rbpf::Impl::HillClimb(const internal::TiledMap& map, const std::vector<Eig
 // N(mu, Sigma) and multiply the particle weight by eta = sum_j of those weights (eq. 18).
 void Rbpf::Impl::UpdateParticle(Particle& p, const Pose2& odom_from, const Pose2& odom_to, const msg::LaserScan& scan,
                                 const std::vector<Eigen::Vector2d>& points, int scan_index) {
-  const Pose2 predicted = p.pose * odom_from.between(odom_to);
+  // The scan matcher starts from a draw of the motion model (GMapping's drawFromMotion before
+  // scanMatch): particles that share a pose after resampling then reach different modes where the
+  // likelihood is ambiguous (corridors, the way into a loop), the diversity a loop closure needs.
+  const Pose2 start = options.sample_motion_before_matching ? motion.Sample(p.pose, odom_from, odom_to, rng)
+                                                            : p.pose * odom_from.between(odom_to);
   double mode_score = 0.0;
-  const Pose2 mode = HillClimb(p.map, points, predicted, &mode_score);
+  const Pose2 mode = HillClimb(p.map, points, start, &mode_score);
+  const Pose2 increment = odom_from.between(odom_to);
+  const Pose2 predicted = p.pose * increment;
   std::vector<std::pair<Eigen::Vector3d, double>> samples;
   double max_log = -1e300;
   for (int i = -1; i <= 1; ++i)
@@ -135,8 +155,7 @@ void Rbpf::Impl::UpdateParticle(Particle& p, const Pose2& odom_from, const Pose2
       for (int k = -1; k <= 1; ++k) {
         const Pose2 x(mode.x() + i * options.proposal_linear_delta, mode.y() + j * options.proposal_linear_delta,
                       mode.theta() + k * options.proposal_angular_delta);
-        const double motion_likelihood = motion.Likelihood(x, p.pose, odom_from, odom_to);
-        const double log_w = LogLikelihood(p.map, points, x) + std::log(std::max(motion_likelihood, 1e-300));
+        const double log_w = LogLikelihood(p.map, points, x) + MotionLogDensity(x, predicted, increment);
         max_log = std::max(max_log, log_w);
         samples.push_back({Eigen::Vector3d(x.x(), x.y(), x.theta()), log_w});
       }

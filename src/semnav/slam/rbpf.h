@@ -7,7 +7,8 @@
 //  * proposal (eq. 7): sample around the mode of p(z_t | m^(i), x_t) p(x_t | x^(i)_{t-1}, u_{t-1}),
 //    found by scan matching from the motion-model prediction; the Gaussian (mean mu, covariance
 //    Sigma) is fitted from K poses evaluated around the mode (Grisetti 2007 eq. 12-14 / 15-16);
-//  * weight update w^(i) *= eta^(i) = sum_k p(z_t | m, x_k) p(x_k | x_{t-1}, u) (eq. 18);
+//  * weight update w^(i) *= eta^(i) = sum_k p(z_t | m, x_k) p(x_k | x_{t-1}, u) (eq. 18), the motion term a
+//    Gaussian around the noise-free prediction (well-posed for turns on the spot, unlike table 5.5);
 //  * resampling only when N_eff = 1 / sum w^2 drops below a threshold (eq. 19);
 //  * updates only after the robot moved linear_update metres or turned angular_update radians;
 //  * deterministic for a given seed.
@@ -38,7 +39,11 @@ struct RbpfOptions {
   OdometryMotionModelOptions motion{0.05, 0.01, 0.05, 0.01, 1e-3, 1e-3};
   double sigma = 0.05;               // m, beam endpoint model of the likelihood (GMapping's sigma)
   double likelihood_skip = 2;        // use every n-th beam in the likelihood (GMapping's lskip + 1)
-  double likelihood_gain = 3.0;      // GMapping's lsigma-style temperature: log-likelihoods are divided by it
+  // Temperature of the scan log-likelihood in the weights (GMapping's ogain; GMapping's normalisation
+  // effectively divides by ogain * particles = 90). 10 instead of 3: with 3, N_eff fell below the
+  // threshold at almost every update and the particle set collapsed (measured on intel, aces and
+  // mit-csail; see benchmarks/slam_benchmark.sh).
+  double likelihood_gain = 10.0;
   // Scan matcher (hill climbing of GMapping's optimize()): initial step and refinements.
   double search_linear_step = 0.05;  // m
   double search_angular_step = 0.05; // rad
@@ -46,6 +51,10 @@ struct RbpfOptions {
   // Proposal: poses evaluated around the mode to fit the Gaussian (grid of +-k steps).
   double proposal_linear_delta = 0.02;   // m
   double proposal_angular_delta = 0.01;  // rad
+  // Start each particle's scan match from a motion-model sample (GMapping's drawFromMotion) instead
+  // of the noise-free prediction x'_t of the paper (§IV). Off: on intel, aces and mit-csail it was
+  // seed-sensitive (intel 0.054 m with seed 42, 0.159 m with seed 7) and broke the aces loop.
+  bool sample_motion_before_matching = false;
   std::uint64_t seed = 42;
   grid::OccupancyGridOptions map;
   grid::ScanInsertionOptions insertion;

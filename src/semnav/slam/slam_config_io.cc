@@ -78,6 +78,7 @@ Table RbpfTable(RbpfOptions* o) {
           {"search_refinements", Set(&o->search_refinements)},
           {"proposal_linear_delta", Set(&o->proposal_linear_delta)},
           {"proposal_angular_delta", Set(&o->proposal_angular_delta)},
+          {"sample_motion_before_matching", Set(&o->sample_motion_before_matching)},
           {"seed", Set(&o->seed)}};
 }
 
