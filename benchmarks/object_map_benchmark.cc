@@ -20,8 +20,10 @@
 // placed by one or two detections: seed 002's plotting rules leave a 0.6-1.1 m floor band for this
 // mount, much as for seed 002's own TurtleBot camera); mono naive 8.4 % / 90.8 % (placeable).
 // Projection + fusion with 20 detections: 0.22 ms per frame (rgbd, semnav), 0.50 ms (rgbd-cloud).
+// Held-out seeds (`--seeds 5 --first-seed 11 --modes rgbd`; the fusion's blur weights were chosen on
+// seeds 1-10): rgbd semnav precision 95.6 % (worst 93.6 %), recall over seen objects 94.1 % (367/390).
 //
-// Usage: object_map_benchmark [--seeds N=10] [--work DIR=/tmp/semnav_object_map_benchmark]
+// Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark]
 //                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--list] [--timing-only]
 //                             [--set key=value,...]   (semnav fusion options, for ablations)
 
@@ -335,6 +337,7 @@ void Timing() {
 
 struct Args {
   int seeds = 10;
+  int first_seed = 1;  // seeds first_seed .. first_seed + seeds - 1 (held-out checks: --first-seed 11)
   fs::path work = "/tmp/semnav_object_map_benchmark";
   std::vector<objects::ProjectionMode> modes = {objects::ProjectionMode::kMonoFloorRay,
                                                 objects::ProjectionMode::kRgbdLookup};
@@ -350,6 +353,8 @@ Args ParseArgs(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     if (a == "--seeds" && has_value) {
       args.seeds = std::stoi(argv[++i]);
+    } else if (a == "--first-seed" && has_value) {
+      args.first_seed = std::stoi(argv[++i]);
     } else if (a == "--work" && has_value) {
       args.work = argv[++i];
     } else if (a == "--modes" && has_value) {
@@ -379,7 +384,7 @@ Args ParseArgs(int argc, char** argv) {
     } else if (a == "--timing-only") {
       args.timing_only = true;
     } else {
-      throw std::runtime_error("usage: object_map_benchmark [--seeds N] [--work DIR] [--modes mono,rgbd,rgbd-cloud] "
+      throw std::runtime_error("usage: object_map_benchmark [--seeds N] [--first-seed S] [--work DIR] [--modes mono,rgbd,rgbd-cloud] "
                                "[--diagnose] [--timing-only] [--set key=value,...]");
     }
   }
@@ -393,7 +398,7 @@ int main(int argc, char** argv) {
   if (!args.timing_only) {
     const sim::World world = sim::LoadBuiltinWorld().ValueOrThrow();
     std::map<std::string, Totals> totals;
-    for (int seed = 1; seed <= args.seeds; ++seed) {
+    for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
       sim::SimulatorOptions options;
       options.seed = static_cast<std::uint64_t>(seed);
       const fs::path out = args.work / fmt::format("seed{}", seed);
