@@ -1,8 +1,9 @@
-// Real data: `semnav build-map` on ../shared/datasets/rgbd/tum_fr1_rpy (TUM freiburg1_rpy, every
-// 4th frame, ground-truth poses) with a shared YOLO model, against the hand-picked approximate object
-// points of its derived_approx_object_points.csv (issue 6). Those points are single surface pixels
-// back-projected by hand (two views agree within 6 cm), not box centres, so the tolerances below
-// are the size of half the object plus that agreement, not the map's accuracy.
+// Real data: `semnav build-map` on ../shared/datasets/rgbd/tum_fr1_rpy (TUM freiburg1_rpy as shared:
+// every 4th frame of the sequence, all 174 of them used; ground-truth poses) with a shared YOLO
+// model, against the hand-picked approximate object points of its derived_approx_object_points.csv
+// (issue 6). Those points are single surface pixels back-projected by hand (two views agree within
+// 6 cm), not box centres, so the tolerances below are the size of half the object plus that
+// agreement, not the map's accuracy.
 
 #include <gtest/gtest.h>
 
