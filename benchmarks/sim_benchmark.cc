@@ -2,10 +2,11 @@
 // process CPU seconds, per stage), plus the per-call cost of a laser scan and of rendering each
 // camera. Plain main(); prints a table. Usage: sim_benchmark [OUT_TMP_DIR]
 //
-// Target (issue 4): the built-in world's whole route in <= 20 s on one core. Measured 2026-12-13 on
-// the shared 2-core VM (load ~3 from other builds), RelWithDebInfo -O2: with images 17.9 CPU s
-// (19.9 s wall; render 7.4, write 11.7), without images 5.7 CPU s. Before libpng with a fixed
-// filter (io/png.h) and frustum culling: 31.3 CPU s with images.
+// Target (issue 4): the built-in world's whole route in <= 20 s on one core. Measured 2026-12-13/14
+// on the shared 2-core VM, RelWithDebInfo -O2 -g1, four runs of the same binary: with images 17.9,
+// 20.3, 23.6 and 24.8 CPU s (the VM's speed varies by about 30 % from run to run, idle or not;
+// render about 7.4-8.8 s, write 11.7-15.0 s), without images 5.5-7.8 CPU s. So the target is met
+// only on some runs. Before libpng with a fixed filter (io/png.h) and frustum culling: 31.3 CPU s.
 
 #include <fmt/format.h>
 
