@@ -36,51 +36,47 @@ void TraverseRay(const Eigen::Vector2d& start, const Eigen::Vector2d& end, const
   }
 }
 
+std::optional<BeamEnd> BeamEndPoint(const msg::LaserScan& scan, std::size_t i, const Pose2& T_map_laser,
+                                    const ScanInsertionOptions& options) {
+  const float r = scan.ranges[i];
+  if (!std::isfinite(r) || r < scan.range_min) return std::nullopt;
+  const bool no_return = r >= scan.range_max || r > options.max_hit_range;
+  if (no_return && options.no_return_clear_distance <= 0.0) return std::nullopt;
+  const double length = no_return ? std::min<double>(r, options.no_return_clear_distance) : r;
+  const double angle = T_map_laser.theta() + scan.BeamAngle(i);  // seed 000 eq. 5
+  return BeamEnd{T_map_laser.translation() + length * Eigen::Vector2d(std::cos(angle), std::sin(angle)), !no_return};
+}
+
 ScanInsertionStats InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
                               const ScanInsertionOptions& options, OccupancyGrid* grid) {
   ScanInsertionStats stats;
-  struct Beam {
-    Eigen::Vector2d end;
-    bool hit;
-  };
-  std::vector<Beam> beams;
+  std::vector<BeamEnd> beams;
   beams.reserve(scan.ranges.size());
   const Eigen::Vector2d sensor = T_map_laser.translation();
   Eigen::Vector2d lo = sensor;
   Eigen::Vector2d hi = sensor;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const float r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min) {
+    const std::optional<BeamEnd> beam = BeamEndPoint(scan, i, T_map_laser, options);
+    if (!beam) {
       ++stats.skipped;
       continue;
     }
-    const bool no_return = r >= scan.range_max || r > options.max_hit_range;
-    double length = r;
-    if (no_return) {
-      if (options.no_return_clear_distance <= 0.0) {
-        ++stats.skipped;
-        continue;
-      }
-      length = std::min<double>(r, options.no_return_clear_distance);
-    }
-    const double angle = T_map_laser.theta() + scan.BeamAngle(i);  // seed 000 eq. 5
-    const Eigen::Vector2d end = sensor + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    beams.push_back({end, !no_return});
-    lo = lo.cwiseMin(end);
-    hi = hi.cwiseMax(end);
+    beams.push_back(*beam);
+    lo = lo.cwiseMin(beam->end);
+    hi = hi.cwiseMax(beam->end);
   }
   if (beams.empty()) return stats;
   if (options.grow_grid) grid->EnsureContains(lo, hi);
   // One batch per scan: hits first, so a wall cell grazed by a neighbouring beam stays occupied.
   grid->BeginUpdateBatch();
-  for (const Beam& beam : beams) {
+  for (const BeamEnd& beam : beams) {
     if (!beam.hit) continue;
     const CellIndex end_cell = grid->WorldToCell(beam.end);
     if (grid->Contains(end_cell)) grid->UpdateOncePerBatch(end_cell, grid->options().hit_log_odds);
     ++stats.hits;
   }
   const float miss = grid->options().miss_log_odds;
-  for (const Beam& beam : beams) {
+  for (const BeamEnd& beam : beams) {
     TraverseRay(sensor, beam.end, grid->origin(), grid->resolution(), [&](const CellIndex& cell) {
       if (grid->Contains(cell)) grid->UpdateOncePerBatch(cell, miss);
     });

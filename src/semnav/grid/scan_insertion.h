@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 
 #include "semnav/core/pose2.h"
 #include "semnav/grid/occupancy_grid.h"
@@ -32,6 +33,17 @@ struct ScanInsertionStats {
   int cleared = 0;        // no-return beams that only cleared space
   int skipped = 0;        // invalid readings
 };
+
+// Where beam `i` of `scan` taken at T_map_laser ends under the rules above (seed 000 eq. 5), shared by
+// every map builder so they agree on validity, no-return and clearing: nullopt for an invalid
+// reading or a no-return one when clearing is off; `hit` false for a no-return beam, whose end is
+// the clearing limit.
+struct BeamEnd {
+  Eigen::Vector2d end;
+  bool hit = false;
+};
+std::optional<BeamEnd> BeamEndPoint(const msg::LaserScan& scan, std::size_t i, const Pose2& T_map_laser,
+                                    const ScanInsertionOptions& options);
 
 ScanInsertionStats InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
                               const ScanInsertionOptions& options, OccupancyGrid* grid);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "semnav/grid/scan_insertion.h"
 #include "semnav/slam/graph_slam.h"
 #include "semnav/slam/internal/graph_slam_impl.h"
 
@@ -29,13 +30,9 @@ bool ScanFootprint(const msg::LaserScan& scan, const Pose2& pose, const grid::Sc
   *lo = *hi = sensor;
   bool any = false;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const float r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min) continue;
-    const bool no_return = r >= scan.range_max || r > options.max_hit_range;
-    if (no_return && options.no_return_clear_distance <= 0.0) continue;
-    const double length = no_return ? std::min<double>(r, options.no_return_clear_distance) : r;
-    const double angle = pose.theta() + scan.BeamAngle(i);
-    const Eigen::Vector2d end = sensor + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    const std::optional<grid::BeamEnd> beam = grid::BeamEndPoint(scan, i, pose, options);
+    if (!beam) continue;
+    const Eigen::Vector2d& end = beam->end;
     *lo = lo->cwiseMin(end);
     *hi = hi->cwiseMax(end);
     any = true;

@@ -72,13 +72,9 @@ void TiledMap::InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
   const double occupied_log_odds = std::log(grid_.occupied_threshold / (1.0 - grid_.occupied_threshold));
   std::vector<std::pair<Eigen::Vector2d, bool>> beams;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const float r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min) continue;
-    const bool no_return = r >= scan.range_max || r > options.max_hit_range;
-    if (no_return && options.no_return_clear_distance <= 0.0) continue;
-    const double length = no_return ? std::min<double>(r, options.no_return_clear_distance) : r;
-    const double a = T_map_laser.theta() + scan.BeamAngle(i);
-    beams.emplace_back(sensor + length * Eigen::Vector2d(std::cos(a), std::sin(a)), !no_return);
+    if (const std::optional<grid::BeamEnd> beam = grid::BeamEndPoint(scan, i, T_map_laser, options)) {
+      beams.emplace_back(beam->end, beam->hit);
+    }
   }
   // Like GMapping, every beam updates the cells it crosses (no once-per-scan bookkeeping, which would
   // cost a hash lookup per cell per particle); a cell hit by this scan is never cleared by it.
