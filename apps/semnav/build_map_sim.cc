@@ -90,6 +90,15 @@ SlamPoses RunSlamOnLog(const sim::Dataset& dataset) {
   return poses;
 }
 
+// The robot's pose at a frame from the source --poses names: the simulator's ground truth, the SLAM
+// run, or a trajectory file (nullopt where the file does not cover the frame).
+std::optional<Pose3> FramePose(const std::string& poses, const sim::DatasetFrame& frame,
+                               const std::optional<SlamPoses>& slam_poses, const std::vector<io::StampedPose3>& trajectory) {
+  if (poses == "ground-truth") return WorldFromRobot(frame.T_world_base);
+  if (slam_poses) return WorldFromRobot(slam_poses->At(frame.stamp, frame.odometry));
+  return InterpolateTrajectory(trajectory, frame.stamp, 0.5);
+}
+
 }  // namespace
 
 double OdometryAngularSpeed(const std::vector<sim::DatasetFrame>& frames, std::size_t i) {
@@ -131,14 +140,7 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
   for (std::size_t f = 0; f < camera->frames.size(); ++f) {
     const sim::DatasetFrame& frame = camera->frames[f];
     if ((f + 1) % 100 == 0) fmt::print(stderr, "build-map: frame {}/{}\n", f + 1, camera->frames.size());
-    std::optional<Pose3> T_world_base;
-    if (args.poses == "ground-truth") {
-      T_world_base = WorldFromRobot(frame.T_world_base);
-    } else if (slam) {
-      T_world_base = WorldFromRobot(slam_poses->At(frame.stamp, frame.odometry));
-    } else {
-      T_world_base = InterpolateTrajectory(trajectory, frame.stamp, 0.5);
-    }
+    const std::optional<Pose3> T_world_base = FramePose(args.poses, frame, slam_poses, trajectory);
     if (!T_world_base) continue;
     std::vector<msg::Detection2D> detections = FrameDetections(frame, detector.get());
     msg::DepthImage depth;
