@@ -13,19 +13,26 @@
 // ground-plane assumption cannot place a cup on a table); detections of other objects still go into
 // the map, so if they become objects they count against precision unless they match one.
 //
-// Measured 2026-12-13 (`object_map_benchmark --seeds 10 --work /tmp/omb_objects --diagnose`):
-// rgbd semnav precision 97.5 % (worst seed 94.9 %), recall over seen objects 95.1 % (742/780, worst
-// seed 91.1 %), over every object 89.4 %, median error 0.053 m, p95 0.303 m; rgbd naive 11.1 % /
-// 98.2 %; mono semnav 37.9 % precision, recall 6.7 % of the 163 placeable floor objects (most are
-// placed by one or two detections: seed 002's plotting rules leave a 0.6-1.1 m floor band for this
-// mount, much as for seed 002's own TurtleBot camera); mono naive 8.4 % / 90.8 % (placeable).
+// Runs: per projection mode `naive` (seed 002's 15 cm rule) and `semnav`; for monocular also
+// `semnav/002`, semnav's fusion on seed 002's plotting rules (bottom third, 80 px margins), while
+// `semnav` there uses semnav's own rules (projection::PlottingRules::kSemnav: the floor below the
+// horizon to 6 m, box-relative pixel noise, implied-size check). `naive` always has seed 002's rules.
+// The "placeable" set is per run (it depends on the plotting rules).
+//
+// Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_objects --diagnose`):
+//   rgbd semnav      precision 97.5 % (worst seed 94.9 %), recall seen 95.1 % (742/780), world 89.4 %,
+//                    median error 0.053 m, p95 0.303 m;  rgbd naive 11.1 % / 98.2 % (seen)
+//   mono semnav      precision 89.4 % (worst 85.3 %), recall seen 64.7 % (344/532), placeable 64.9 %
+//                    (344/530), median 0.110 m;  semnav/002 37.9 % / 2.1 % seen (6.7 % of its 163
+//                    placeable);  mono naive 8.4 % / 30.8 % seen (90.8 % of its 163 placeable)
+// Held-out (`--seeds 5 --first-seed 11`): rgbd semnav 95.6 % / 94.1 % seen (367/390); mono semnav
+// 87.7 % / 58.8 % seen (157/267), median 0.096 m.
 // Projection + fusion with 20 detections: 0.22 ms per frame (rgbd, semnav), 0.50 ms (rgbd-cloud).
-// Held-out seeds (`--seeds 5 --first-seed 11 --modes rgbd`; the fusion's blur weights were chosen on
-// seeds 1-10): rgbd semnav precision 95.6 % (worst 93.6 %), recall over seen objects 94.1 % (367/390).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark]
 //                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--list] [--timing-only]
-//                             [--set key=value,...]   (semnav fusion options, for ablations)
+//                             [--set key=value,...]   (semnav fusion options, for ablations; ray.KEY:
+//                             floor-ray options of the mono `semnav` run)
 
 #include <fmt/format.h>
 
@@ -34,6 +41,7 @@
 #include <map>
 #include <random>
 
+#include "object_map_benchmark_args.h"
 #include "object_map_diagnosis.h"
 #include "semnav/core/frames.h"
 #include "semnav/io/map_server.h"
@@ -45,6 +53,7 @@
 namespace {
 
 using namespace semnav;
+using benchmark::g_list;
 namespace fs = std::filesystem;
 
 // Recall is reported over three nested sets of ground-truth objects (the subset: every object for
@@ -74,34 +83,14 @@ struct Truth {
   std::vector<char> on_floor;
 };
 
-// --set key=value,...: semnav fusion options to vary (ablations); unknown keys are an error.
-std::map<std::string, double> g_overrides;
-// --list: every false positive and false negative of every run on stderr.
-bool g_list = false;
-
-void ApplyOverrides(objects::SemnavFusionOptions& o) {
-  const std::map<std::string, double*> keys = {
-      {"blur_angular_speed", &o.blur_angular_speed}, {"blur_evidence_weight", &o.blur_evidence_weight},
-      {"blur_agree_chi2", &o.blur_agree_chi2},
-      {"exclusion_fraction", &o.exclusion_fraction}, {"gate_chi2", &o.gate_chi2},
-      {"log_odds_hit", &o.log_odds_hit},             {"log_odds_miss", &o.log_odds_miss},
-      {"remove_confirmed_below", &o.remove_confirmed_below}, {"remove_tentative_below", &o.remove_tentative_below},
-      {"cross_class_merge_fraction", &o.cross_class_merge_fraction}, {"process_sigma", &o.process_sigma}};
-  for (const auto& [key, value] : g_overrides) {
-    if (key == "confirm_observations") {
-      o.confirm_observations = static_cast<int>(value);
-      continue;
-    }
-    const auto it = keys.find(key);
-    if (it == keys.end()) throw std::runtime_error("--set: unknown key " + key);
-    *it->second = value;
-  }
-}
-
+// One fusion run over a dataset: its own map builder (projector + backend), and what its projector
+// could place (the "placeable" recall set depends on the plotting rules).
 struct Run {
-  std::string fusion;
+  std::string label;
   std::unique_ptr<objects::MapBuilder> builder;
   double seconds = 0.0;
+  std::vector<int> placeable;  // own-class detections this run's projector placed, per object
+  std::vector<benchmark::LabelledObservation> labelled;
 };
 
 // The robot's rotation rate at frame `i` from the wheel odometry (central difference), what a robot
@@ -123,10 +112,10 @@ Truth LoadTruth(const sim::Dataset& dataset) {
   return truth;
 }
 
-// Which ground-truth objects of the evaluation subset a run saw / could place (RecallSet).
+// Which ground-truth objects of the evaluation subset a run saw (RecallSet).
 struct Coverage {
   std::vector<char> subset;
-  std::vector<int> seen, placeable;  // own-class detections / projected ones, per object
+  std::vector<int> seen;  // own-class detections per object
 };
 
 void AddRecall(const std::vector<char>& members, const std::vector<char>& matched, RecallSet& r) {
@@ -142,7 +131,8 @@ void AddRecall(const std::vector<char>& members, const std::vector<char>& matche
 }
 
 void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth, const Coverage& coverage,
-           const std::vector<benchmark::LabelledObservation>& labelled, Totals& t) {
+           const Run& run, Totals& t) {
+  const std::vector<benchmark::LabelledObservation>& labelled = run.labelled;
   const objects::EvaluationOptions options;
   const objects::Evaluation e = objects::EvaluateObjectMap(mapped, truth.objects, options);
   std::vector<char> matched(truth.objects.size(), 0);
@@ -167,7 +157,7 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
   std::vector<char> seen(truth.objects.size(), 0), placeable(truth.objects.size(), 0);
   for (std::size_t j = 0; j < truth.objects.size(); ++j) {
     seen[j] = coverage.subset[j] && coverage.seen[j] > 0;
-    placeable[j] = seen[j] && coverage.placeable[j] > 0;
+    placeable[j] = seen[j] && run.placeable[j] > 0;
     if (!seen[j]) continue;
     t.causes.nearest_by_class[truth.objects[j].class_name].push_back(benchmark::NearestSameClass(truth.objects[j], mapped));
     if (matched[j]) continue;
@@ -178,7 +168,13 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
                  "{} projected; nearest same-class mapped {:.2f} m\n", cause, truth.objects[j].class_name,
                  truth.objects[j].position.x(), truth.objects[j].position.y(), truth.objects[j].position.z(),
                  truth.objects[j].size.x(), truth.objects[j].size.y(), truth.objects[j].size.z(), coverage.seen[j],
-                 coverage.placeable[j], benchmark::NearestSameClass(truth.objects[j], mapped));
+                 run.placeable[j], benchmark::NearestSameClass(truth.objects[j], mapped));
+      for (const auto& l : labelled) {
+        if (l.object_id != static_cast<int>(j) || l.observation.class_name != truth.objects[j].class_name) continue;
+        fmt::print(stderr, "      {} err {:.2f} sigma {:.2f}\n", l.source,
+                   (l.observation.position - truth.objects[j].position).head<2>().norm(),
+                   std::sqrt(l.observation.covariance.topLeftCorner<2, 2>().trace()));
+      }
     }
     ++t.causes.false_negatives[cause];
     ++t.causes.false_negatives_by_class[truth.objects[j].class_name + " " + cause];
@@ -192,26 +188,45 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
   t.errors.insert(t.errors.end(), e.errors.begin(), e.errors.end());
 }
 
-// One projection mode on one run: every frame is loaded once and fed to both fusion backends.
+// The runs of one projection mode: seed 002's 15 cm rule and semnav's fusion; for monocular, semnav
+// twice: with seed 002's plotting rules (the paper's protocol exactly) and with its own.
+std::vector<Run> MakeRuns(objects::ProjectionMode mode) {
+  struct Config {
+    std::string fusion;
+    projection::PlottingRules rules;
+    std::string label;
+  };
+  using projection::PlottingRules;
+  std::vector<Config> configs = {{"naive", PlottingRules::kSeed002, "naive"},
+                                 {"semnav", PlottingRules::kSemnav, "semnav"}};
+  if (mode == objects::ProjectionMode::kMonoFloorRay) {
+    configs.push_back({"semnav", PlottingRules::kSeed002, "semnav/002"});
+  }
+  std::vector<Run> runs;
+  for (const Config& c : configs) {
+    objects::MapBuilderOptions options;
+    options.projection = mode;
+    options.fusion = c.fusion;
+    projection::ApplyPlottingRules(c.rules, options.floor_ray);
+    if (c.label == "semnav") benchmark::ApplyRayOverrides(options.floor_ray);
+    objects::AlignVisibilityWithProjection(options);
+    benchmark::ApplyOverrides(options.fusion_options.semnav);
+    runs.push_back({c.label, objects::MapBuilder::Create(options).ValueOrThrow(), 0.0, {}, {}});
+  }
+  return runs;
+}
+
+// One projection mode on one dataset: every frame is loaded once and fed to every run.
 void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::ProjectionMode mode,
              const msg::OccupancyGrid& grid, std::map<std::string, Totals>& totals) {
   const bool mono = mode == objects::ProjectionMode::kMonoFloorRay;
   const bool rgbd = !mono;
   const sim::DatasetCamera& camera = *dataset.camera(mono ? "mono" : "rgbd");
-  std::vector<Run> runs;
-  for (const std::string fusion : {"naive", "semnav"}) {
-    objects::MapBuilderOptions options;
-    options.projection = mode;
-    options.fusion = fusion;
-    objects::AlignVisibilityWithProjection(options);
-    ApplyOverrides(options.fusion_options.semnav);
-    runs.push_back({fusion, objects::MapBuilder::Create(options).ValueOrThrow()});
-  }
+  std::vector<Run> runs = MakeRuns(mode);
   const PinholeCamera pinhole = PinholeCamera::Create(camera.intrinsics).ValueOrThrow();
-  Coverage coverage{std::vector<char>(truth.objects.size(), 1), std::vector<int>(truth.objects.size(), 0),
-                    std::vector<int>(truth.objects.size(), 0)};
-  if (mono) coverage.subset = truth.on_floor;
-  std::vector<benchmark::LabelledObservation> labelled;
+  const std::size_t n = truth.objects.size();
+  Coverage coverage{mono ? truth.on_floor : std::vector<char>(n, 1), std::vector<int>(n, 0)};
+  for (Run& run : runs) run.placeable.assign(n, 0);
   for (std::size_t f = 0; f < camera.frames.size(); ++f) {
     const sim::DatasetFrame& frame = camera.frames[f];
     const auto detections_labelled = sim::LoadDetections(frame.detections).ValueOrThrow();
@@ -223,14 +238,16 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
     projection::CameraView view{pinhole, WorldFromRobot(frame.T_world_base), camera.T_base_camera};
     view.angular_speed = OdometryAngularSpeed(camera.frames, f);
     for (const auto& l : detections_labelled) {
-      const auto projected = runs.back().builder->Project({l.detection}, view, rgbd ? &depth : nullptr);
       const auto id = truth.index_of_id.find(l.sim_object_id);
       const int index = l.sim_object_id >= 0 && id != truth.index_of_id.end() ? id->second : -1;
       const bool own_class = (l.sim_source == "true" || l.sim_source == "contact_error") && index >= 0;
       if (own_class) ++coverage.seen[index];
-      if (projected.empty()) continue;
-      if (own_class) ++coverage.placeable[index];
-      labelled.push_back({projected.front(), l.sim_source, index});
+      for (Run& run : runs) {
+        const auto projected = run.builder->Project({l.detection}, view, rgbd ? &depth : nullptr);
+        if (projected.empty()) continue;
+        if (own_class) ++run.placeable[index];
+        run.labelled.push_back({projected.front(), l.sim_source, index});
+      }
     }
     for (Run& run : runs) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -239,9 +256,9 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
     }
   }
   for (Run& run : runs) {
-    Totals& t = totals[fmt::format("{:<10} {:<6}", objects::ProjectionModeName(mode), run.fusion)];
-    if (g_list) fmt::print(stderr, "{} {}:\n", objects::ProjectionModeName(mode), run.fusion);
-    Score(run.builder->Objects(), truth, coverage, labelled, t);
+    Totals& t = totals[fmt::format("{:<10} {:<10}", objects::ProjectionModeName(mode), run.label)];
+    if (g_list) fmt::print(stderr, "{} {}:\n", objects::ProjectionModeName(mode), run.label);
+    Score(run.builder->Objects(), truth, coverage, run, t);
     t.seconds += run.seconds;
     t.frames += static_cast<int>(camera.frames.size());
   }
@@ -335,66 +352,10 @@ void Timing() {
   }
 }
 
-struct Args {
-  int seeds = 10;
-  int first_seed = 1;  // seeds first_seed .. first_seed + seeds - 1 (held-out checks: --first-seed 11)
-  fs::path work = "/tmp/semnav_object_map_benchmark";
-  std::vector<objects::ProjectionMode> modes = {objects::ProjectionMode::kMonoFloorRay,
-                                                objects::ProjectionMode::kRgbdLookup};
-  bool diagnose = false;
-  bool timing_only = false;
-  bool timing = true;
-};
-
-Args ParseArgs(int argc, char** argv) {
-  Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--seeds" && has_value) {
-      args.seeds = std::stoi(argv[++i]);
-    } else if (a == "--first-seed" && has_value) {
-      args.first_seed = std::stoi(argv[++i]);
-    } else if (a == "--work" && has_value) {
-      args.work = argv[++i];
-    } else if (a == "--modes" && has_value) {
-      args.modes.clear();
-      std::string list = argv[++i];
-      for (std::size_t start = 0; start <= list.size();) {
-        const std::size_t end = std::min(list.find(',', start), list.size());
-        args.modes.push_back(objects::ParseProjectionMode(list.substr(start, end - start)).ValueOrThrow());
-        start = end + 1;
-      }
-    } else if (a == "--set" && has_value) {
-      const std::string list = argv[++i];
-      for (std::size_t start = 0; start < list.size();) {
-        const std::size_t end = std::min(list.find(',', start), list.size());
-        const std::string item = list.substr(start, end - start);
-        const std::size_t eq = item.find('=');
-        if (eq == std::string::npos) throw std::runtime_error("--set: expected key=value, got " + item);
-        g_overrides[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
-        start = end + 1;
-      }
-    } else if (a == "--list") {
-      g_list = true;
-    } else if (a == "--diagnose") {
-      args.diagnose = true;
-    } else if (a == "--no-timing") {
-      args.timing = false;
-    } else if (a == "--timing-only") {
-      args.timing_only = true;
-    } else {
-      throw std::runtime_error("usage: object_map_benchmark [--seeds N] [--first-seed S] [--work DIR] [--modes mono,rgbd,rgbd-cloud] "
-                               "[--diagnose] [--timing-only] [--set key=value,...]");
-    }
-  }
-  return args;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = ParseArgs(argc, argv);
+  const benchmark::Args args = benchmark::ParseArgs(argc, argv);
   if (!args.timing_only) {
     const sim::World world = sim::LoadBuiltinWorld().ValueOrThrow();
     std::map<std::string, Totals> totals;

@@ -1,5 +1,5 @@
 // `semnav build-map DATASET --out BUNDLE [--projection rgbd|rgbd-cloud|mono] [--detections sim|CARD]
-//  [--poses ground-truth|slam|FILE] [--fusion semnav|naive]`: detections -> world (projection/) ->
+//  [--poses ground-truth|slam|FILE] [--fusion semnav|naive] [--plotting-rules seed002|semnav]`: detections -> world (projection/) ->
 // one object per real object (objects/) -> a semantic map bundle (seed 001 eq. 4: grid + objects).
 // DATASET is a simulator output (dataset.json, docs/DATASET.md) or a TUM RGB-D folder.
 
@@ -27,6 +27,12 @@ int RunBuildMap(const BuildMapArgs& args) {
                           .WithFile(args.poses).WithField("--poses"));
   }
   options.fusion = args.fusion;
+  const std::string rules = !args.plotting_rules.empty() ? args.plotting_rules
+                            : args.fusion == "naive"      ? "seed002"
+                                                          : "semnav";
+  auto plotting_rules = objects::ParsePlottingRules(rules);
+  if (!plotting_rules) throw SemnavError(Error(plotting_rules.error()).WithField("--plotting-rules"));
+  projection::ApplyPlottingRules(*plotting_rules, options.floor_ray);
   options.min_score = args.min_score;
   objects::AlignVisibilityWithProjection(options);
   auto builder = OrThrowValue(objects::MapBuilder::Create(options));
@@ -61,6 +67,9 @@ SEMNAV_COMMAND(CommandSpec{
                          "sim (the dataset's detection files) or a model card YAML (run the detector)");
       command.add_option("--poses", args->poses, "ground-truth | slam | a TUM trajectory FILE");
       command.add_option("--fusion", args->fusion, "semnav | naive");
+      command.add_option("--plotting-rules", args->plotting_rules,
+                         "Monocular floor-ray rules: seed002 (bottom third, 80 px margins) | semnav (whole floor "
+                         "below the horizon to 6 m, implied-size check); default semnav, seed002 for --fusion naive");
       command.add_option("--camera", args->camera, "Simulator camera (default: rgbd, or mono for --projection mono)");
       command.add_option("--min-score", args->min_score, "Ignore detections scoring below this");
       command.add_option("--threads", args->threads, "Detector threads (0: OpenCV default)");

@@ -20,6 +20,7 @@ struct BuildMapArgs {
   std::string detections = "sim";
   std::string poses = "ground-truth";
   std::string fusion = "semnav";
+  std::string plotting_rules;  // seed002 | semnav; empty: semnav for --fusion semnav, seed002 for naive
   std::string camera;
   double min_score = 0.0;
   int threads = 0;

@@ -12,6 +12,13 @@ Result<ProjectionMode> ParseProjectionMode(const std::string& text) {
       .WithField("projection");
 }
 
+Result<projection::PlottingRules> ParsePlottingRules(const std::string& text) {
+  if (text == "seed002") return projection::PlottingRules::kSeed002;
+  if (text == "semnav") return projection::PlottingRules::kSemnav;
+  return MakeError(ErrorCode::kInvalidArgument, "unknown plotting rules '" + text + "' (known: seed002, semnav)")
+      .WithField("plotting_rules");
+}
+
 const char* ProjectionModeName(ProjectionMode mode) {
   switch (mode) {
     case ProjectionMode::kRgbdLookup: return "rgbd";

@@ -20,6 +20,8 @@ enum class ProjectionMode { kRgbdLookup, kRgbdCloud, kMonoFloorRay };
 // "rgbd", "rgbd-cloud", "mono".
 Result<ProjectionMode> ParseProjectionMode(const std::string& text);
 const char* ProjectionModeName(ProjectionMode mode);
+// "seed002", "semnav" (projection/floor_ray.h).
+Result<projection::PlottingRules> ParsePlottingRules(const std::string& text);
 
 struct MapBuilderOptions {
   ProjectionMode projection = ProjectionMode::kRgbdLookup;

@@ -11,11 +11,22 @@ std::string FloorRayOptions::Validate() const {
   if (!(side_margin_px >= 0.0)) return "side_margin_px: must be >= 0";
   if (!(min_ray_down > 0.0 && min_ray_down < 1.0)) return "min_ray_down: must be in (0, 1)";
   if (!(max_range > 0.0)) return "max_range: must be > 0";
-  if (!(pixel_sigma_u >= 0.0 && pixel_sigma_v >= 0.0 && height_sigma >= 0.0 && model_sigma >= 0.0)) {
-    return "pixel_sigma_u/pixel_sigma_v/height_sigma/model_sigma: must be >= 0";
+  if (!(pixel_sigma_u >= 0.0 && pixel_sigma_v >= 0.0 && relative_sigma_v >= 0.0 && height_sigma >= 0.0 &&
+        model_sigma >= 0.0)) {
+    return "pixel_sigma_u/pixel_sigma_v/relative_sigma_v/height_sigma/model_sigma: must be >= 0";
   }
   if (!std::isfinite(floor_z)) return "floor_z: must be finite";
   return {};
+}
+
+void ApplyPlottingRules(PlottingRules rules, FloorRayOptions& options) {
+  const FloorRayOptions seed002;
+  const bool semnav = rules == PlottingRules::kSemnav;
+  options.bottom_fraction = semnav ? 1.0 : seed002.bottom_fraction;
+  options.side_margin_px = semnav ? 20.0 : seed002.side_margin_px;
+  options.max_range = semnav ? 6.0 : seed002.max_range;
+  options.relative_sigma_v = semnav ? 0.05 : seed002.relative_sigma_v;
+  options.size_check.enabled = semnav;
 }
 
 FloorRayProjector::FloorRayProjector(const FloorRayOptions& options) : options_(options) {
@@ -48,6 +59,11 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
   const std::optional<Eigen::Vector3d> point = IntersectFloor(pixel, view.camera, T_world_camera);
   if (!point) return std::nullopt;
   if ((point->head<2>() - T_world_camera.translation().head<2>()).norm() > options_.max_range) return std::nullopt;
+  const double range = (T_world_camera.inverse() * *point).z();  // along the optical axis
+  if (SizeImplausibility(detection.class_name, detection.bbox, range, view.camera, options_.size_check) >
+      options_.size_check.max_chi2) {
+    return std::nullopt;
+  }
 
   // Covariance: numerical Jacobian of the floor point w.r.t. (u, v, camera height). A perturbed ray
   // that no longer meets the floor means the point is extremely unstable: reject it.
@@ -67,8 +83,8 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
                                    point->y() - T_world_camera.translation().y(), 0.0);
   const double height = T_world_camera.translation().z() - options_.floor_z;
   J.col(2) = height > 0.0 ? Eigen::Vector3d(horizontal / height) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d variances(options_.pixel_sigma_u * options_.pixel_sigma_u,
-                                  options_.pixel_sigma_v * options_.pixel_sigma_v,
+  const double sigma_v = options_.pixel_sigma_v + options_.relative_sigma_v * detection.bbox.size_y;
+  const Eigen::Vector3d variances(options_.pixel_sigma_u * options_.pixel_sigma_u, sigma_v * sigma_v,
                                   options_.height_sigma * options_.height_sigma);
   ObjectObservation observation;
   observation.class_name = detection.class_name;
@@ -78,7 +94,6 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
   observation.covariance = J * variances.asDiagonal() * J.transpose() +
                            options_.model_sigma * options_.model_sigma * Eigen::Matrix3d::Identity();
   if (options_.centre_shift.enabled) {
-    const double range = (T_world_camera.inverse() * *point).z();  // along the optical axis
     const double lateral_width = detection.bbox.size_x * range / view.camera.intrinsics().fx;
     ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift);
     observation.position.z() = options_.floor_z + 0.5 * DefaultClassSize(detection.class_name).z();

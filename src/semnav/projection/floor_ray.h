@@ -6,7 +6,11 @@
 // one step), and intersected with the floor z = 0 (eq. 4-6: lambda = -z_c / r_z), valid only for
 // lambda > 0 and a ray not parallel to the floor. Seed 002's plotting rules (section 3.3) are options:
 // the bottom-centre pixel must lie in the bottom third of the image and at least 80 px from the left
-// and right edges.
+// and right edges. semnav's own rules (PlottingRules::kSemnav) widen the band; far points are
+// weighed down by their covariance instead (the ray-plane depth error grows ~ d^2 / (f h)), and a
+// box whose implied metric size at the floor distance does not fit its class is rejected (the mono
+// analogue of the depth lookup's size check: an object on a table, or a box not standing on the
+// floor, projects far behind it and implies a giant).
 
 #include <optional>
 #include <string>
@@ -32,15 +36,28 @@ struct FloorRayOptions {
   // least stable edge), and the camera height by height_sigma.
   double pixel_sigma_u = 2.0;  // px
   double pixel_sigma_v = 4.0;  // px
+  // Plus this fraction of the box height, vertically: detector box edges err in proportion to the
+  // box (a 5 % edge error is 2 px on a 40 px box and 10 px on a 200 px one). 0 = seed 002's fixed noise.
+  double relative_sigma_v = 0.0;
   double height_sigma = 0.01;  // m
   double model_sigma = 0.05;   // m, isotropic: the contact point is not the object's centre
   double floor_z = 0.0;        // m, the floor plane in the map frame (seed 002: 0)
   // The box bottom is the object's front contact: move the point to the estimated centre
   // (class_priors.h) and lift it to half the class's typical height.
   CentreShiftOptions centre_shift;
+  // Implied metric size of the box at the floor point's depth (class_priors.h); disabled in seed 002's
+  // rules (the paper plots every box that passes the plotting rules).
+  SizePlausibilityOptions size_check{.enabled = false};
 
   std::string Validate() const;
 };
+
+// Seed 002's plotting rules (the defaults above: bottom third, 80 px margins, fixed pixel noise, no
+// size check) or semnav's: the bottom 60 % of the image (floor points out to ~3.3 m for the built-in
+// world's mono mount), 20 px margins (a box cut by the border has no bottom-centre), points at most
+// 5 m away, box-relative pixel noise and the implied-size check.
+enum class PlottingRules { kSeed002, kSemnav };
+void ApplyPlottingRules(PlottingRules rules, FloorRayOptions& options);
 
 class FloorRayProjector {
  public:

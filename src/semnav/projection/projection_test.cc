@@ -210,6 +210,55 @@ TEST(FloorRay, RejectsRaysAboveTheHorizonAndAppliesThePlottingRules) {
   EXPECT_FALSE(rules.Project(Box(320, 250, 40, 40), level).has_value());  // bottom at v = 270 < 320
 }
 
+TEST(FloorRay, SemnavRulesWidenTheBandAndRejectBoxesOfAnImplausibleSizeAtTheFloorDistance) {
+  // Level camera 0.5 m up (fx = fy = 525): a bottom edge at v = 239.5 + 87.5 meets the floor at
+  // d = 0.5 * 525 / 87.5 = 3 m, where a chair (0.5 x 0.5 x 0.9 m) spans 87.5 x 157.5 px.
+  const CameraView level = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.5}, 0.0));
+  FloorRayOptions semnav;
+  ApplyPlottingRules(PlottingRules::kSemnav, semnav);
+  FloorRayOptions seed002;
+  ApplyPlottingRules(PlottingRules::kSeed002, seed002);
+  const FloorRayProjector ours(semnav), paper(seed002);
+  const double bottom = 239.5 + 87.5;
+  const auto chair = ours.Project(Box(320, bottom - 78.75, 87.5, 157.5, "chair"), level);
+  ASSERT_TRUE(chair.has_value());
+  // The same pixels as a "cup" imply a 0.5 m wide, 0.9 m tall cup (typical 0.09 m): a cup on a table
+  // or a box not standing on the floor. Seed 002's rules plot it anyway.
+  EXPECT_FALSE(ours.Project(Box(320, bottom - 78.75, 87.5, 157.5, "cup"), level).has_value());
+  EXPECT_TRUE(paper.Project(Box(320, bottom - 78.75, 87.5, 157.5, "cup"), level).has_value());
+  // A chair box of 10 x 15 px at 3 m implies a 6 x 9 cm chair: too small, rejected.
+  EXPECT_FALSE(ours.Project(Box(320, bottom - 7.5, 10, 15, "chair"), level).has_value());
+  // The band: a bottom edge at v = 300 (above seed 002's bottom third, v >= 320) meets the floor at
+  // 0.5 * 525 / 60.5 = 4.34 m, inside semnav's 6 m; a chair there spans 60 x 109 px.
+  const double far = 0.5 * 525.0 / 60.5;
+  const auto far_chair = ours.Project(Box(320, 300 - 54.5, 60, 109, "chair"), level);
+  ASSERT_TRUE(far_chair.has_value());
+  EXPECT_FALSE(paper.Project(Box(320, 300 - 54.5, 60, 109, "chair"), level).has_value());
+  // (the centre shift moves the contact point back by half the chair's depth)
+  EXPECT_NEAR(far_chair->position.x(), far + 0.25, 0.05);
+  // Farther floor points are less certain: the ray-plane depth error grows ~ d^2 / (f h).
+  EXPECT_GT(far_chair->covariance(0, 0), 1.5 * chair->covariance(0, 0));
+}
+
+TEST(FloorRay, BoxRelativePixelNoiseMakesATallerBoxLessCertainAlongTheRay) {
+  const CameraView level = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.5}, 0.0));
+  FloorRayOptions options;
+  options.bottom_fraction = 1.0;
+  options.side_margin_px = 0.0;
+  options.centre_shift.enabled = false;
+  // Same bottom edge (v = 327, 3 m), box heights 40 and 160 px.
+  const auto along = [&](double relative, double height) {
+    options.relative_sigma_v = relative;
+    return FloorRayProjector(options).Project(Box(320, 327 - 0.5 * height, 40, height, "umbrella"), level)->covariance(0, 0);
+  };
+  EXPECT_NEAR(along(0.0, 40), along(0.0, 160), 1e-12);
+  // sigma_v = 4 + 0.05 h px: 6 px and 12 px; the along-ray variance ~ sigma_v^2 (d^2 / (f h))^2 + model.
+  const double model = options.model_sigma * options.model_sigma;
+  const double k = std::pow(3.0 * 3.0 / (525.0 * 0.5), 2);
+  EXPECT_NEAR(along(0.05, 40), model + k * 36.0 + 1e-4 * 36.0, 2e-3);  // height 1 cm: d / h = 6 m/m
+  EXPECT_GT(along(0.05, 160), 3.0 * along(0.05, 40) - 2.0 * model);
+}
+
 // Ray / axis-aligned box intersection (slab method): the entry distance or +inf.
 double HitBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
