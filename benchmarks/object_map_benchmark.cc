@@ -29,7 +29,7 @@
 // 87.7 % / 58.8 % seen (157/267), median 0.096 m.
 // Projection + fusion with 20 detections: 0.22 ms per frame (rgbd, semnav), 0.50 ms (rgbd-cloud).
 //
-// Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark]
+// Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]
 //                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--list] [--timing-only]
 //                             [--set key=value,...]   (semnav fusion options, for ablations; ray.KEY:
 //                             floor-ray options of the mono `semnav` run)
@@ -38,6 +38,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 
@@ -264,6 +265,12 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
   }
 }
 
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 double Worst(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
 
 std::string Causes(const std::map<std::string, int>& causes) {
@@ -357,14 +364,21 @@ void Timing() {
 int main(int argc, char** argv) {
   const benchmark::Args args = benchmark::ParseArgs(argc, argv);
   if (!args.timing_only) {
-    const sim::World world = sim::LoadBuiltinWorld().ValueOrThrow();
+    const std::string yaml = args.world.empty() ? std::string(sim::BuiltinWorldYaml()) : ReadText(args.world);
+    const sim::World world = sim::ParseWorld(yaml, args.world.empty() ? "builtin" : args.world.string()).ValueOrThrow();
     std::map<std::string, Totals> totals;
     for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
       sim::SimulatorOptions options;
       options.seed = static_cast<std::uint64_t>(seed);
+      if (!args.world.empty()) {  // experiments with another world: only what the modes read
+        options.write_rgb = false;
+        options.mono = std::count(args.modes.begin(), args.modes.end(), objects::ProjectionMode::kMonoFloorRay) > 0;
+        options.rgbd = std::count(args.modes.begin(), args.modes.end(), objects::ProjectionMode::kMonoFloorRay) <
+                       static_cast<std::ptrdiff_t>(args.modes.size());
+      }
       const fs::path out = args.work / fmt::format("seed{}", seed);
       if (!fs::exists(out / "dataset.json")) {
-        sim::Simulate(world, std::string(sim::BuiltinWorldYaml()), options, out).ValueOrThrow();
+        sim::Simulate(world, yaml, options, out).ValueOrThrow();
       }
       const sim::Dataset dataset = sim::LoadDataset(out).ValueOrThrow();
       const msg::OccupancyGrid grid = io::ReadMapServerMap(dataset.map).ValueOrThrow().grid;

@@ -57,6 +57,7 @@ struct Args {
   std::filesystem::path work = "/tmp/semnav_object_map_benchmark";
   std::vector<objects::ProjectionMode> modes = {objects::ProjectionMode::kMonoFloorRay,
                                                 objects::ProjectionMode::kRgbdLookup};
+  std::filesystem::path world;  // empty: the built-in office (sim::BuiltinWorldYaml)
   bool diagnose = false;
   bool timing_only = false;
   bool timing = true;
@@ -92,6 +93,8 @@ inline Args ParseArgs(int argc, char** argv) {
         (key.starts_with("ray.") ? g_ray_overrides[key.substr(4)] : g_overrides[key]) = std::stod(item.substr(eq + 1));
         start = end + 1;
       }
+    } else if (a == "--world" && has_value) {
+      args.world = argv[++i];
     } else if (a == "--list") {
       g_list = true;
     } else if (a == "--diagnose") {
@@ -101,7 +104,7 @@ inline Args ParseArgs(int argc, char** argv) {
     } else if (a == "--timing-only") {
       args.timing_only = true;
     } else {
-      throw std::runtime_error("usage: object_map_benchmark [--seeds N] [--first-seed S] [--work DIR] [--modes mono,rgbd,rgbd-cloud] "
+      throw std::runtime_error("usage: object_map_benchmark [--seeds N] [--first-seed S] [--work DIR] [--world FILE] [--modes mono,rgbd,rgbd-cloud] "
                                "[--diagnose] [--timing-only] [--set key=value,...]");
     }
   }
