@@ -6,7 +6,7 @@
 // Why not cv::imwrite: OpenCV 4.6 cannot choose libpng's row filter, and libpng's default, adaptive
 // selection over all five filters, tries each filter on every row. For the simulator's 640 x 480
 // colour frames and noisy 16-bit depth frames that made PNG encoding over half of a whole run's CPU
-// time (perf, benchmarks/sim_benchmark.cc). This writer calls libpng directly with one fixed filter
+// time (perf, benchmarks/sim_benchmark.cc). This writer calls libpng directly with no row filter
 // and a fast zlib level; files stay standard PNGs that any reader (cv::imread included) opens.
 
 #include <filesystem>
@@ -20,9 +20,9 @@ namespace semnav::io {
 struct PngOptions {
   // zlib level 0-9. 1 = fastest real compression; flat-shaded images still compress ~100x.
   int compression_level = 1;
-  // true: one fixed "Sub" filter (left neighbour difference) and zlib's run-length strategy, fast
-  // and good for synthetic and depth images. false: libpng's adaptive per-row filter choice and
-  // zlib's default strategy (smaller files of photographs, several times slower).
+  // true: no row filter, so zlib sees the raw rows: fast and good for synthetic and quantised depth
+  // images. false: libpng's adaptive per-row filter choice (smaller files of photographs, several
+  // times slower).
   bool fast_filter = true;
   Status Validate() const;
 };

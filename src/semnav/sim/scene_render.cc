@@ -53,11 +53,17 @@ Rect ScreenRect(const SceneBox& box, const PinholeCamera& camera, const Pose3& T
   return rect;
 }
 
+// The floor's 1 m checker pattern. floor(x) as a truncation of x + 2^14: x86-64's baseline has no
+// rounding instruction, and this runs for every floor pixel of every colour frame (buildings are
+// far smaller than 16 km, and beyond that the pattern would only be shifted).
+cv::Vec3b FloorColour(float wx, float wy) {
+  constexpr float kOffset = 16384.0f;
+  const int cell = static_cast<int>(wx + kOffset) + static_cast<int>(wy + kOffset);
+  return (cell & 1) != 0 ? cv::Vec3b(120, 130, 135) : cv::Vec3b(150, 160, 165);
+}
+
 cv::Vec3b BaseColour(const Scene& scene, int id, double wx, double wy) {
-  if (id == kIdFloor) {
-    const bool dark = ((static_cast<int>(std::floor(wx)) + static_cast<int>(std::floor(wy))) & 1) != 0;
-    return dark ? cv::Vec3b(120, 130, 135) : cv::Vec3b(150, 160, 165);
-  }
+  if (id == kIdFloor) return FloorColour(static_cast<float>(wx), static_cast<float>(wy));
   if (id == kIdCeiling) return {235, 235, 235};
   if (id == kIdNothing) return {0, 0, 0};
   const SceneBox& box = scene.boxes()[static_cast<std::size_t>(id)];
@@ -68,55 +74,75 @@ cv::Vec3b BaseColour(const Scene& scene, int id, double wx, double wy) {
                    static_cast<uchar>(40 + (c * 151) % 200));
 }
 
+// Flat-shaded colours per box and face (box sides facing different ways get different brightness).
+std::vector<std::array<cv::Vec3b, 3>> BoxFaceColours(const Scene& scene) {
+  std::vector<std::array<cv::Vec3b, 3>> colours;
+  colours.reserve(scene.boxes().size());
+  for (std::size_t b = 0; b < scene.boxes().size(); ++b) {
+    const SceneBox& box = scene.boxes()[b];
+    const cv::Vec3b c = BaseColour(scene, static_cast<int>(b), 0.0, 0.0);
+    const double shades[3] = {0.75 + 0.2 * std::abs(box.cos_yaw), 0.75 + 0.2 * std::abs(box.sin_yaw), 1.0};
+    std::array<cv::Vec3b, 3> faces;
+    for (std::size_t f = 0; f < 3; ++f) {
+      faces[f] = cv::Vec3b(static_cast<uchar>(c[0] * shades[f]), static_cast<uchar>(c[1] * shades[f]),
+                           static_cast<uchar>(c[2] * shades[f]));
+    }
+    colours.push_back(faces);
+  }
+  return colours;
+}
+
+// The colour image from the z-buffer's ids and faces.
+void Colourise(const Scene& scene, const PinholeCamera& camera, const Pose3& T_world_camera, const std::vector<float>& z,
+               const std::vector<std::uint8_t>& face, RenderOutput& out) {
+  const int w = camera.width();
+  const PinholeIntrinsics& k = camera.intrinsics();
+  const Eigen::Matrix3d R = T_world_camera.rotationMatrix();
+  const Eigen::Vector3d o = T_world_camera.translation();
+  out.bgr.create(camera.height(), w, CV_8UC3);
+  const std::vector<std::array<cv::Vec3b, 3>> box_colours = BoxFaceColours(scene);
+  // Per pixel only the floor's colour depends on where the ray lands; the others are looked up.
+  const cv::Vec3b ceiling = BaseColour(scene, kIdCeiling, 0.0, 0.0);
+  const cv::Vec3b nothing = BaseColour(scene, kIdNothing, 0.0, 0.0);
+  const Eigen::Vector3f du = (R.col(0) / k.fx).cast<float>();  // world ray direction per unit u (optical z = 1)
+  const float ox = static_cast<float>(o.x()), oy = static_cast<float>(o.y());
+  for (int v = 0; v < camera.height(); ++v) {
+    const int* ids = out.ids.ptr<int>(v);
+    const float* zs = z.data() + static_cast<std::size_t>(v) * w;
+    const std::uint8_t* faces = face.data() + static_cast<std::size_t>(v) * w;
+    cv::Vec3b* bgr = out.bgr.ptr<cv::Vec3b>(v);
+    const Eigen::Vector3f row = (R * Eigen::Vector3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0)).cast<float>();
+    for (int u = 0; u < w; ++u) {
+      const int id = ids[u];
+      if (id >= 0) {
+        bgr[u] = box_colours[static_cast<std::size_t>(id)][faces[u]];
+      } else if (id == kIdFloor) {
+        // The pinhole approximation of the hit point is enough for the checker pattern.
+        const float fu = static_cast<float>(u);
+        bgr[u] = FloorColour(ox + zs[u] * (row.x() + du.x() * fu), oy + zs[u] * (row.y() + du.y() * fu));
+      } else {
+        bgr[u] = id == kIdCeiling ? ceiling : nothing;
+      }
+    }
+  }
+}
+
 // Depth (optical z), visible pixel counts and colours from the z-buffer (shared by both paths).
 void FinishRender(const Scene& scene, const PinholeCamera& camera, const Pose3& T_world_camera, bool colour,
                   const std::vector<float>& z, const std::vector<std::uint8_t>& face, RenderOutput& out) {
   const int w = camera.width();
-  const int h = camera.height();
-  const PinholeIntrinsics& k = camera.intrinsics();
-  const Eigen::Matrix3d R = T_world_camera.rotationMatrix();
-  const Eigen::Vector3d o = T_world_camera.translation();
-  out.depth.create(h, w, CV_32FC1);
-  if (colour) out.bgr.create(h, w, CV_8UC3);
-  // Colour per box and face, computed once.
-  std::vector<std::array<cv::Vec3b, 3>> box_colours;
-  if (colour) {
-    for (std::size_t b = 0; b < scene.boxes().size(); ++b) {
-      const SceneBox& box = scene.boxes()[b];
-      const cv::Vec3b c = BaseColour(scene, static_cast<int>(b), 0.0, 0.0);
-      // Flat shading by face: box sides facing different ways get different brightness.
-      const double shades[3] = {0.75 + 0.2 * std::abs(box.cos_yaw), 0.75 + 0.2 * std::abs(box.sin_yaw), 1.0};
-      std::array<cv::Vec3b, 3> faces;
-      for (int f = 0; f < 3; ++f) {
-        faces[static_cast<std::size_t>(f)] = cv::Vec3b(static_cast<uchar>(c[0] * shades[f]), static_cast<uchar>(c[1] * shades[f]),
-                                                       static_cast<uchar>(c[2] * shades[f]));
-      }
-      box_colours.push_back(faces);
-    }
-  }
-  const Eigen::Vector3d du = R.col(0) / k.fx;  // world ray direction per unit u (ray with optical z = 1)
-  for (int v = 0; v < h; ++v) {
+  out.depth.create(camera.height(), w, CV_32FC1);
+  for (int v = 0; v < camera.height(); ++v) {
     float* depth = out.depth.ptr<float>(v);
     const int* ids = out.ids.ptr<int>(v);
-    cv::Vec3b* bgr = colour ? out.bgr.ptr<cv::Vec3b>(v) : nullptr;
-    const Eigen::Vector3d row = R * Eigen::Vector3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0);
+    const float* zs = z.data() + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
       const int id = ids[u];
-      depth[u] = id == kIdNothing ? 0.0f : z[i];
+      depth[u] = id == kIdNothing ? 0.0f : zs[u];
       if (id >= 0) ++out.visible_pixels[static_cast<std::size_t>(id)];
-      if (!colour) continue;
-      if (id >= 0) {
-        bgr[u] = box_colours[static_cast<std::size_t>(id)][face[i]];
-      } else if (id == kIdFloor) {
-        // The floor's 1 m checker pattern (pinhole approximation of the hit point is enough here).
-        const Eigen::Vector3d d = row + du * u;
-        bgr[u] = BaseColour(scene, id, o.x() + z[i] * d.x(), o.y() + z[i] * d.y());
-      } else {
-        bgr[u] = BaseColour(scene, id, 0.0, 0.0);
-      }
     }
   }
+  if (colour) Colourise(scene, camera, T_world_camera, z, face, out);
 }
 
 }  // namespace
@@ -138,24 +164,27 @@ void Scene::Render(const PinholeCamera& camera, const Pose3& T_world_camera, boo
   // rasterisation itself.
   thread_local std::vector<float> inverse_depth, z;
   thread_local std::vector<std::uint8_t> face;
-  inverse_depth.assign(n, 0.0f);
+  inverse_depth.resize(n);
   face.assign(n, 0);
   z.resize(n);
   out.ids.create(h, w, CV_32SC1);
-  out.ids.setTo(kIdNothing);
   // Floor (z = 0) and ceiling: with r = (R q).z, z_optical = -o.z / r or (H - o.z) / r.
   const float inverse_far = static_cast<float>(1.0 / far);
+  // Reciprocals hoisted out of the pixel loop: a division per pixel was a fifth of the render.
+  const double inverse_floor = -1.0 / o.z();
+  const double inverse_ceiling = 1.0 / (world_->wall_height - o.z());
+  const double r_per_u = R(2, 0) / k.fx;
   for (int v = 0; v < h; ++v) {
     int* ids = out.ids.ptr<int>(v);
     const double qy = (v - k.cy) / k.fy;
+    const double r0 = R(2, 1) * qy + R(2, 2) - R(2, 0) * k.cx / k.fx;
     for (int u = 0; u < w; ++u) {
-      const double qx = (u - k.cx) / k.fx;
-      const double r = R(2, 0) * qx + R(2, 1) * qy + R(2, 2);
-      const float iz = static_cast<float>(r < 0.0 ? -r / o.z() : r / (world_->wall_height - o.z()));
-      if (iz >= inverse_far) {
-        inverse_depth[static_cast<std::size_t>(v) * w + u] = iz;
-        ids[u] = r < 0.0 ? kIdFloor : kIdCeiling;
-      }
+      const double r = r0 + r_per_u * u;
+      const float iz = static_cast<float>(r * (r < 0.0 ? inverse_floor : inverse_ceiling));
+      // Every pixel is written here, so the buffers need no clearing pass.
+      const bool hit = iz >= inverse_far;
+      inverse_depth[static_cast<std::size_t>(v) * w + u] = hit ? iz : 0.0f;
+      ids[u] = !hit ? kIdNothing : (r < 0.0 ? kIdFloor : kIdCeiling);
     }
   }
   out.visible_pixels.assign(boxes_.size(), 0);
@@ -177,7 +206,9 @@ void Scene::Render(const PinholeCamera& camera, const Pose3& T_world_camera, boo
     }
     internal::RasterizeBox(target, box, T_camera_world, o, static_cast<int>(b), &out.unoccluded_pixels[b]);
   }
-  for (std::size_t i = 0; i < n; ++i) z[i] = inverse_depth[i] > 0.0f ? 1.0f / inverse_depth[i] : 0.0f;
+  // Without a branch the compiler vectorises the division (it was a third of this function): pixels
+  // that saw nothing get inf here and depth 0 in FinishRender, by their id.
+  for (std::size_t i = 0; i < n; ++i) z[i] = 1.0f / inverse_depth[i];
   FinishRender(*this, camera, T_world_camera, colour, z, face, out);
 }
 

@@ -1,5 +1,6 @@
 #include "semnav/sim/sensors.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace semnav::sim {
@@ -15,7 +16,7 @@ Status LaserNoiseOptions::Validate() const {
 }
 
 Status DepthNoiseOptions::Validate() const {
-  if (!(sigma_constant >= 0.0 && sigma_quadratic >= 0.0 && edge_jump > 0.0)) {
+  if (!(sigma_constant >= 0.0 && sigma_quadratic >= 0.0 && edge_jump > 0.0 && disparity_step >= 0.0)) {
     return MakeError(ErrorCode::kInvalidArgument, "depth noise parameters must be >= 0 (edge_jump > 0)");
   }
   if (!(hole_probability >= 0.0 && hole_probability <= 1.0 && edge_hole_probability >= 0.0 &&
@@ -64,6 +65,8 @@ void ApplyDepthNoise(const DepthNoiseOptions& options, double min_depth, double 
   const cv::Mat ideal = depth.clone();
   const float jump = static_cast<float>(options.edge_jump);
   constexpr float kUnit16 = 1.0f / 65536.0f;
+  const float step = static_cast<float>(options.disparity_step);
+  const float inverse_step = step > 0.0f ? 1.0f / step : 0.0f;
   for (int v = 0; v < depth.rows; ++v) {
     const float* row = ideal.ptr<float>(v);
     const float* up = ideal.ptr<float>(std::max(0, v - 1));
@@ -88,7 +91,14 @@ void ApplyDepthNoise(const DepthNoiseOptions& options, double min_depth, double 
         continue;
       }
       const double d = z - 0.4;
-      out[u] = z + static_cast<float>(options.sigma_constant + options.sigma_quadratic * d * d) * n;
+      const float noisy = z + static_cast<float>(options.sigma_constant + options.sigma_quadratic * d * d) * n;
+      // The sensor measures disparity, proportional to 1/z, in steps: round 1/z to the step grid
+      // (+0.5 and truncation: the value is positive, and std::nearbyint is a library call here).
+      if (step > 0.0f && noisy > 0.0f) {
+        out[u] = 1.0f / (static_cast<float>(std::max(1, static_cast<int>(inverse_step / noisy + 0.5f))) * step);
+      } else {
+        out[u] = noisy;
+      }
     }
   }
 }

@@ -27,13 +27,18 @@ msg::LaserScan SimulateLaserScan(const Scene& scene, const LaserSpec& laser, con
 
 // Kinect-like depth noise: axial sigma(z) = a + b (z - 0.4)^2 (Nguyen, Izadi, Lovell 2012, the
 // structured-light model), readings outside [min_depth, max_depth] removed, random holes, and holes
-// along depth discontinuities (the shadow edges structured light has).
+// along depth discontinuities (the shadow edges structured light has), then the disparity
+// quantisation of a structured-light sensor: depth is triangulated from a disparity measured in
+// fixed sub-pixel steps, so 1/z takes values on a grid and the depth resolution is
+// disparity_step * z^2 (Khoshelham & Elberink 2012: 2.85e-3 / m for the Kinect, i.e. 3 mm at
+// 1 m and 7 cm at 5 m; the staircase every real TUM depth image shows).
 struct DepthNoiseOptions {
   double sigma_constant = 0.0012;       // a, m
   double sigma_quadratic = 0.0019;      // b, 1/m
   double hole_probability = 0.01;       // random missing pixels
   double edge_jump = 0.15;              // m: a neighbour this much farther marks a discontinuity
   double edge_hole_probability = 0.5;   // holes on discontinuity pixels
+  double disparity_step = 2.85e-3;      // 1/m, step of the inverse depth; 0 = no quantisation
   Status Validate() const;
 };
 
