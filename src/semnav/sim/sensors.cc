@@ -64,34 +64,44 @@ void ApplyDepthNoise(const DepthNoiseOptions& options, double min_depth, double 
                      std::mt19937_64& rng) {
   const cv::Mat ideal = depth.clone();
   const float jump = static_cast<float>(options.edge_jump);
-  constexpr float kUnit16 = 1.0f / 65536.0f;
+  const float near = static_cast<float>(min_depth), far = static_cast<float>(max_depth);
+  // Probabilities as 16-bit thresholds, the sigma model in float: this loop runs for every pixel.
+  const auto threshold16 = [](double p) { return static_cast<std::uint32_t>(std::lround(p * 65536.0)); };
+  const std::uint32_t hole_threshold = threshold16(options.hole_probability);
+  const std::uint32_t edge_hole_threshold = threshold16(options.edge_hole_probability);
+  const float sigma_a = static_cast<float>(options.sigma_constant), sigma_b = static_cast<float>(options.sigma_quadratic);
   const float step = static_cast<float>(options.disparity_step);
   const float inverse_step = step > 0.0f ? 1.0f / step : 0.0f;
+  // The per-pixel draws come from OpenCV's multiply-with-carry generator (inline, a few cycles),
+  // seeded once per image from the simulator's stream, which stays the only seed: mt19937_64 per
+  // pixel was a third of this function.
+  cv::RNG pixel_rng(rng());
   for (int v = 0; v < depth.rows; ++v) {
     const float* row = ideal.ptr<float>(v);
     const float* up = ideal.ptr<float>(std::max(0, v - 1));
     float* out = depth.ptr<float>(v);
     for (int u = 0; u < depth.cols; ++u) {
       const float z = row[u];
-      // One 64-bit draw per pixel: 16 bits decide a hole, 4 x 12 bits sum to an approximately
-      // Gaussian deviate (Irwin-Hall, scaled to unit variance); a full normal_distribution per pixel
-      // cost more than the rendering.
-      const std::uint64_t r = rng();
-      const float hole = static_cast<float>(r & 0xFFFF) * kUnit16;
-      const float sum = static_cast<float>(((r >> 16) & 0xFFF) + ((r >> 28) & 0xFFF) + ((r >> 40) & 0xFFF) + ((r >> 52) & 0xFFF));
-      const float n = (sum / 4096.0f - 2.0f) * 1.7320508f;
-      if (!(z >= min_depth && z <= max_depth) || hole < options.hole_probability) {
+      // Two 32-bit draws per pixel: 16 bits (the low bytes) decide a hole, 4 x 12 bits sum to an approximately
+      // Gaussian deviate (Irwin-Hall, scaled to unit variance); a normal_distribution per pixel cost
+      // more than the rendering.
+      const std::uint32_t r1 = pixel_rng.next();
+      const std::uint32_t r2 = pixel_rng.next();
+      const std::uint32_t sum = (r1 >> 20) + ((r1 >> 8) & 0xFFF) + (r2 >> 20) + ((r2 >> 8) & 0xFFF);
+      const float n = (static_cast<float>(sum) / 4096.0f - 2.0f) * 1.7320508f;
+      const std::uint32_t hole = (r1 & 0xFF) << 8 | (r2 & 0xFF);
+      if (!(z >= near && z <= far) || hole < hole_threshold) {
         out[u] = 0.0f;
         continue;
       }
       const float left = u > 0 ? row[u - 1] : z;
       const bool edge = std::abs(left - z) > jump || std::abs(up[u] - z) > jump;
-      if (edge && static_cast<float>(rng() & 0xFFFF) * kUnit16 < options.edge_hole_probability) {
+      if (edge && (pixel_rng.next() >> 16) < edge_hole_threshold) {
         out[u] = 0.0f;
         continue;
       }
-      const double d = z - 0.4;
-      const float noisy = z + static_cast<float>(options.sigma_constant + options.sigma_quadratic * d * d) * n;
+      const float d = z - 0.4f;
+      const float noisy = z + (sigma_a + sigma_b * d * d) * n;
       // The sensor measures disparity, proportional to 1/z, in steps: round 1/z to the step grid
       // (+0.5 and truncation: the value is positive, and std::nearbyint is a library call here).
       if (step > 0.0f && noisy > 0.0f) {
