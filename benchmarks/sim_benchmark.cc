@@ -3,11 +3,13 @@
 // camera and of writing its images (thread CPU time). Plain main(); prints a table.
 // Usage: sim_benchmark [--per-call-only] [OUT_TMP_DIR]
 //
-// Target (issue 4): the built-in world's whole route in <= 20 s on one core. Measured 2026-12-13/14
-// on the shared 2-core VM, RelWithDebInfo -O2 -g1, four runs of the same binary: with images 17.9,
-// 20.3, 23.6 and 24.8 CPU s (the VM's speed varies by about 30 % from run to run, idle or not;
-// render about 7.4-8.8 s, write 11.7-15.0 s), without images 5.5-7.8 CPU s. So the target is met
-// only on some runs. Before libpng with a fixed filter (io/png.h) and frustum culling: 31.3 CPU s.
+// Target (issue 4): the built-in world's whole route in <= 20 s on one core. Measured 2026-12-14 on
+// the shared 2-core VM (RelWithDebInfo -O2 -g1, two helpers building and testing beside it, load
+// 3.5-4.3): with images 14.3 and 15.7 CPU s, without images 4.6-4.9 CPU s. Per 320x240 RGB-D frame
+// (best of five batches): render 0.72 ms, depth noise 0.36, depth PNG 1.5, colour PNG 0.5; per
+// 640x480 monocular frame: render 2.3 ms, colour PNG 1.5-1.8. History: 31.3 s (cv::imwrite), 17.9-24.8 s
+// (libpng with a fixed Sub filter and zlib's RLE, frustum culling), then the quantised depth with no
+// row filter, hoisted divisions in the render and an inline per-pixel generator for the depth noise.
 
 #include <fmt/format.h>
 

@@ -54,12 +54,12 @@ Rect ScreenRect(const SceneBox& box, const PinholeCamera& camera, const Pose3& T
 }
 
 // The floor's 1 m checker pattern. floor(x) as a truncation of x + 2^14: x86-64's baseline has no
-// rounding instruction, and this runs for every floor pixel of every colour frame (buildings are
-// far smaller than 16 km, and beyond that the pattern would only be shifted).
+// rounding instruction, and this runs for every floor pixel of every colour frame. Exact for
+// |x| < 16 km; the clamp keeps the conversion defined for anything beyond.
 cv::Vec3b FloorColour(float wx, float wy) {
   constexpr float kOffset = 16384.0f;
-  const int cell = static_cast<int>(wx + kOffset) + static_cast<int>(wy + kOffset);
-  return (cell & 1) != 0 ? cv::Vec3b(120, 130, 135) : cv::Vec3b(150, 160, 165);
+  const auto cell = [](float x) { return static_cast<int>(std::clamp(x + kOffset, 0.0f, 2.0f * kOffset)); };
+  return ((cell(wx) + cell(wy)) & 1) != 0 ? cv::Vec3b(120, 130, 135) : cv::Vec3b(150, 160, 165);
 }
 
 cv::Vec3b BaseColour(const Scene& scene, int id, double wx, double wy) {

@@ -105,7 +105,8 @@ void ApplyDepthNoise(const DepthNoiseOptions& options, double min_depth, double 
       // The sensor measures disparity, proportional to 1/z, in steps: round 1/z to the step grid
       // (+0.5 and truncation: the value is positive, and std::nearbyint is a library call here).
       if (step > 0.0f && noisy > 0.0f) {
-        out[u] = 1.0f / (static_cast<float>(std::max(1, static_cast<int>(inverse_step / noisy + 0.5f))) * step);
+        const float steps = std::clamp(inverse_step / noisy + 0.5f, 1.0f, 1e9f);
+        out[u] = 1.0f / (static_cast<float>(static_cast<int>(steps)) * step);
       } else {
         out[u] = noisy;
       }
