@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "semnav/core/atomic_file.h"
+#include "semnav/io/numeric_table.h"
 
 namespace semnav::io {
 
@@ -32,28 +32,15 @@ Status WriteTumTrajectory(const std::filesystem::path& path, const std::vector<S
 }
 
 Result<std::vector<StampedPose3>> ReadTumTrajectory(const std::filesystem::path& path) {
-  auto content = ReadFile(path);
-  if (!content.ok()) return content.error();
-  std::istringstream in(*content);
-  std::string line;
+  auto rows = ReadNumericTable(path, 8, "timestamp tx ty tz qx qy qz qw");
+  if (!rows.ok()) return rows.error();
   std::vector<StampedPose3> poses;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream fields(line);
-    double v[8];
-    for (double& x : v) {
-      if (!(fields >> x) || !std::isfinite(x)) {
-        return MakeError(ErrorCode::kParseError, "expected 8 numbers: timestamp tx ty tz qx qy qz qw")
-            .WithFile(path.string())
-            .WithLine(line_number);
-      }
-    }
+  poses.reserve(rows->size());
+  for (const NumericRow& row : *rows) {
+    const std::vector<double>& v = row.values;
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) {
-      return MakeError(ErrorCode::kParseError, "quaternion is not of unit length").WithFile(path.string()).WithLine(line_number);
+      return MakeError(ErrorCode::kParseError, "quaternion is not of unit length").WithFile(path.string()).WithLine(row.line);
     }
     poses.push_back({Time::FromSeconds(v[0]), Pose3(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }

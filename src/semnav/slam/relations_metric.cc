@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
-#include "semnav/core/atomic_file.h"
+#include "semnav/io/numeric_table.h"
 
 namespace semnav::slam {
 namespace {
@@ -47,29 +46,14 @@ MeanStd Stats(const std::vector<double>& values) {
 }  // namespace
 
 Result<std::vector<Relation>> ReadRelations(const std::filesystem::path& path) {
-  auto content = ReadFile(path);
-  if (!content.ok()) return content.error();
-  std::istringstream in(*content);
-  std::string line;
+  auto rows = io::ReadNumericTable(path, 8, "t1 t2 dx dy dz droll dpitch dyaw");
+  if (!rows.ok()) return rows.error();
+  if (rows->empty()) return MakeError(ErrorCode::kParseError, "no relations in the file").WithFile(path.string());
   std::vector<Relation> relations;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream fields(line);
-    double v[8];
-    for (double& x : v) {
-      if (!(fields >> x) || !std::isfinite(x)) {
-        return MakeError(ErrorCode::kParseError, "expected 8 numbers: t1 t2 dx dy dz droll dpitch dyaw")
-            .WithFile(path.string())
-            .WithLine(line_number);
-      }
-    }
+  relations.reserve(rows->size());
+  for (const io::NumericRow& row : *rows) {
+    const std::vector<double>& v = row.values;
     relations.push_back({v[0], v[1], Pose2(v[2], v[3], v[7])});
-  }
-  if (relations.empty()) {
-    return MakeError(ErrorCode::kParseError, "no relations in the file").WithFile(path.string());
   }
   return relations;
 }
