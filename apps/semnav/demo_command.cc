@@ -148,14 +148,38 @@ struct StagingFolder {
   }
 };
 
-int RunDemo(const DemoArgs& args) {
-  const auto total_start = Clock::now();
-  const fs::path out = fs::absolute(args.out);
+// The demo replaces only an earlier demo output (or an empty folder), never anything else.
+void RefuseToReplaceOtherFiles(const fs::path& out) {
   if (fs::exists(out) && (!fs::is_directory(out) || (!fs::is_empty(out) && !fs::exists(out / "report.md")))) {
     throw SemnavError(MakeError(ErrorCode::kInvalidArgument,
                                 "exists and is not an earlier demo output (no report.md): not replacing it")
                           .WithFile(out.string()));
   }
+}
+
+void WriteBundleStage(const fs::path& bundle_dir, const demo::SlamStage& slam, const demo::MappingStage& mapping) {
+  objects::SemanticMapBundle bundle;
+  bundle.grid = slam.map.ToMessage();
+  bundle.objects.objects = mapping.objects;
+  objects::WriteSemanticMapBundle(bundle_dir, bundle).ThrowIfError();
+  nav::WriteRoomsJson(bundle_dir / nav::kRoomsFileName, mapping.rooms).ThrowIfError();
+}
+
+void WriteReports(const fs::path& bundle_dir, std::uint64_t seed, const sim::SimulationSummary& summary,
+                  const demo::SlamStage& slam, const demo::MappingStage& mapping, const objects::Evaluation& evaluation,
+                  const std::vector<demo::CommandOutcome>& outcomes, const demo::Timings& timings, double robot_radius) {
+  WriteFileAtomically(bundle_dir / "report.md",
+                      demo::FormatReport(seed, summary, slam, mapping, evaluation, outcomes, timings, robot_radius))
+      .ThrowIfError();
+  WriteFileAtomically(bundle_dir / "report.json",
+                      demo::FormatReportJson(seed, summary, slam, mapping, evaluation, outcomes, timings, robot_radius))
+      .ThrowIfError();
+}
+
+int RunDemo(const DemoArgs& args) {
+  const auto total_start = Clock::now();
+  const fs::path out = fs::absolute(args.out);
+  RefuseToReplaceOtherFiles(out);
   // Everything is built in a sibling folder (same file system) and renamed into place at the end.
   const StagingFolder staging{out.parent_path() / fmt::format(".{}.partial-{}", out.filename().string(), ::getpid())};
   fs::remove_all(staging.path);
@@ -195,11 +219,7 @@ int RunDemo(const DemoArgs& args) {
   spdlog::info("[4/6] writing the semantic map bundle ({} objects, {} door plates)", mapping.objects.size(),
                mapping.rooms.door_plates.size());
   start = Clock::now();
-  objects::SemanticMapBundle bundle;
-  bundle.grid = slam.map.ToMessage();
-  bundle.objects.objects = mapping.objects;
-  objects::WriteSemanticMapBundle(bundle_dir, bundle).ThrowIfError();
-  nav::WriteRoomsJson(bundle_dir / nav::kRoomsFileName, mapping.rooms).ThrowIfError();
+  WriteBundleStage(bundle_dir, slam, mapping);
   timings.bundle = SecondsSince(start);
 
   spdlog::info("[5/6] answering {} commands from the robot's final pose and driving each path", DemoCommands().size());
@@ -212,12 +232,7 @@ int RunDemo(const DemoArgs& args) {
 
   spdlog::info("[6/6] writing the report");
   timings.total = SecondsSince(total_start);
-  const std::string report =
-      demo::FormatReport(args.seed, summary, slam, mapping, evaluation, outcomes, timings, world.robot.radius);
-  WriteFileAtomically(bundle_dir / "report.md", report).ThrowIfError();
-  WriteFileAtomically(bundle_dir / "report.json", demo::FormatReportJson(args.seed, summary, slam, mapping, evaluation,
-                                                                          outcomes, timings, world.robot.radius))
-      .ThrowIfError();
+  WriteReports(bundle_dir, args.seed, summary, slam, mapping, evaluation, outcomes, timings, world.robot.radius);
   if (args.keep_dataset) fs::rename(staging.path / "dataset", bundle_dir / "dataset");
   if (fs::exists(out)) fs::remove_all(out);
   fs::rename(bundle_dir, out);
