@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "command.h"
@@ -30,7 +31,7 @@ struct NavigateArgs {
   bool no_smoothing = false;
 };
 
-// "X,Y" or "X,Y,YAW" (yaw in radians); nullopt when malformed.
+// "X,Y" or "X,Y,YAW" (yaw in radians) of finite numbers; nullopt when malformed.
 std::optional<Pose2> ParsePose(const std::string& text) {
   std::vector<double> v;
   std::stringstream in(text);
@@ -38,7 +39,7 @@ std::optional<Pose2> ParsePose(const std::string& text) {
     try {
       std::size_t used = 0;
       v.push_back(std::stod(part, &used));
-      if (used != part.size()) return std::nullopt;
+      if (used != part.size() || !std::isfinite(v.back())) return std::nullopt;
     } catch (const std::exception&) {
       return std::nullopt;
     }
@@ -50,7 +51,7 @@ std::optional<Pose2> ParsePose(const std::string& text) {
 int Run(const NavigateArgs& args) {
   const std::optional<Pose2> start = ParsePose(args.from);
   if (!start) {
-    fmt::print(stderr, "semnav: navigate: --from: expected X,Y or X,Y,YAW (metres, radians), got '{}'\n", args.from);
+    fmt::print(stderr, "semnav: navigate: --from: expected X,Y or X,Y,YAW (finite numbers: metres, radians), got '{}'\n", args.from);
     return kExitUsage;
   }
   nav::NavigatorOptions options = nav::NavigatorOptions::ForRobotRadius(args.robot_radius);

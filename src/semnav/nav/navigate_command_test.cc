@@ -106,6 +106,7 @@ TEST_F(NavigateCommand, EveryFailureExitsNonZeroWithAClearMessage) {
       {"--from 0.5,3.5 --command 'find a vase'", 2, "no vase can be reached"},
       {"--from 0.5,3.5 --command 'go to room 806'", 2, "room 806: no door plate was read for it"},
       {"--from 0.5 --command 'find a bottle'", 1, "--from: expected X,Y or X,Y,YAW"},
+      {"--from nan,3.5 --command 'find a bottle'", 1, "--from: expected X,Y or X,Y,YAW (finite numbers"},
       {"--from 0.5,3.5 --command 'find a bottle' --planner rrt", 2, "unknown planner 'rrt' (known: astar, dijkstra)"},
   };
   for (const Case& c : cases) {
