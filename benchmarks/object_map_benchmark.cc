@@ -19,15 +19,24 @@
 // horizon to 6 m, box-relative pixel noise, implied-size check). `naive` always has seed 002's rules.
 // The "placeable" set is per run (it depends on the plotting rules).
 //
-// Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_objects --diagnose`):
-//   rgbd semnav      precision 97.5 % (worst seed 94.9 %), recall seen 95.1 % (742/780), world 89.4 %,
-//                    median error 0.053 m, p95 0.303 m;  rgbd naive 11.1 % / 98.2 % (seen)
-//   mono semnav      precision 89.4 % (worst 85.3 %), recall seen 64.7 % (344/532), placeable 64.9 %
-//                    (344/530), median 0.110 m;  semnav/002 37.9 % / 2.1 % seen (6.7 % of its 163
-//                    placeable);  mono naive 8.4 % / 30.8 % seen (90.8 % of its 163 placeable)
-// Held-out (`--seeds 5 --first-seed 11`): rgbd semnav 95.6 % / 94.1 % seen (367/390); mono semnav
-// 87.7 % / 58.8 % seen (157/267), median 0.096 m.
-// Projection + fusion with 20 detections: 0.22 ms per frame (rgbd, semnav), 0.50 ms (rgbd-cloud).
+// The simulator: since 2026-12-14 the built-in world's monocular camera is at 0.9 m (was 0.5 m, tilt
+// 15 deg as before) and each camera has its own detector random stream, so these figures are not
+// comparable with earlier ones (the RGB-D detections changed too, statistically alike).
+// Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_v2 --diagnose`):
+//   rgbd semnav      precision 96.0 % (worst seed 92.5 %), recall seen 94.9 % (741/781), world 89.3 %,
+//                    median error 0.056 m, p95 0.298 m;  rgbd naive 10.8 % / 98.1 % (seen)
+//   mono semnav      precision 94.0 % (worst 86.7 %), recall seen 75.8 % (408/538) = placeable,
+//                    median 0.100 m;  mono semnav/002 89.6 % / 28.8 % seen (37.2 % of its 417
+//                    placeable);  mono naive 13.7 % / 73.8 % seen (94.0 % of its 417 placeable)
+// Held-out (`--seeds 5 --first-seed 11 --work /tmp/omb_v2`): rgbd semnav 95.9 % / 94.6 % seen
+// (370/391); mono semnav 92.4 % / 75.5 % seen (206/273), median 0.112 m; mono naive 13.7 % / 94.3 %
+// placeable.
+// Against the targets (precision and recall >= 95 % on the "seen" denominator): RGB-D is at the
+// line (precision met, recall 94.6-94.9 %); monocular meets neither: about 1 in 6 seen objects has
+// 1-2 projected detections (2 Hz camera, many views only while turning: blurred frames count 0.4),
+// which K = 3 cannot confirm. Measured with the mono camera at 4 Hz (a --world copy): mono semnav
+// 89.6 % / 93.4 % (before the blur rules of 2026-12-14); the rate is left at 2 Hz.
+// Projection + fusion with 20 detections: 0.14 ms per frame (rgbd, semnav), 0.35 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]
 //                             [--modes mono,rgbd[,rgbd-cloud]] [--diagnose] [--list] [--timing-only]

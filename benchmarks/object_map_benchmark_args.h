@@ -45,6 +45,10 @@ inline void ApplyOverrides(objects::SemnavFusionOptions& o) {
       o.confirm_observations = static_cast<int>(value);
       continue;
     }
+    if (key == "blur_agree_grants_creator") {
+      o.blur_agree_grants_creator = value != 0.0;
+      continue;
+    }
     const auto it = keys.find(key);
     if (it == keys.end()) throw std::runtime_error("--set: unknown key " + key);
     *it->second = value;

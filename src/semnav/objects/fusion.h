@@ -70,6 +70,9 @@ struct SemnavFusionOptions {
   // distance (chi-square 2 dof; 2.41 = 70 %): it landed where the object already is, so its box was
   // not misplaced, and it counts as a sharp one. 0: blurred observations always count less.
   double blur_agree_chi2 = 2.41;
+  // Agreement is symmetric: when an observation agrees with a hypothesis a blurred observation
+  // created, the creating one was not misplaced either and counts as sharp from then on.
+  bool blur_agree_grants_creator = true;
   // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
   // centres closer than about half the smaller one's footprint, so hypotheses of different classes
   // closer than cross_class_merge_fraction x the smaller class's typical footprint length

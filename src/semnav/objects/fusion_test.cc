@@ -148,6 +148,43 @@ TEST(SemnavFusion, BlurredFramesAreWeakerEvidence) {
   }
 }
 
+TEST(SemnavFusion, SharpViewsThatAgreeWithABlurredCreatorGrantItsWithheldEvidence) {
+  // One blurred sighting (0.4) and two sharp ones on the same spot: 2.4 < K = 3 without the symmetric
+  // agreement rule; with it the blurred creator counts fully (3.0) and the cup is confirmed.
+  const Eigen::Vector3d p(2.5, 0.0, 0.0);
+  for (const bool grant : {false, true}) {
+    FusionOptions options;
+    options.semnav.blur_agree_grants_creator = grant;
+    auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+    projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+    view.angular_speed = 1.0;
+    fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    view.angular_speed = 0.0;
+    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    EXPECT_EQ(fusion->Objects().size(), grant ? 1u : 0u) << "grant " << grant;
+  }
+}
+
+TEST(SemnavFusion, BlurredLabelsCountTheirFrameWeightInTheClassVote) {
+  // Five blurred boxes labelled "bed" on one spot (seed 002's blur cluster under a similar class),
+  // then a dining table seen sharply 3 times there. The boxes agree with each other, so as evidence
+  // they count fully (4.4 sightings: confirmed), but their labels weigh 0.4 each (2.0 < 3 sharp
+  // table votes): the merged object is a dining table (unweighted votes would say bed, 5 > 3).
+  const Eigen::Vector3d p(3.0, 0.0, 0.38);
+  auto fusion = Make("semnav");
+  projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+  view.angular_speed = 1.0;
+  for (int f = 0; f < 5; ++f) fusion->AddFrame({view, {Observe("bed", p, 0.05)}, nullptr, nullptr});
+  ASSERT_EQ(fusion->Objects().size(), 1u);
+  EXPECT_EQ(fusion->Objects()[0].class_name, "bed");
+  view.angular_speed = 0.0;
+  for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {Observe("dining table", p, 0.05)}, nullptr, nullptr});
+  const auto objects = fusion->Objects();
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_EQ(objects[0].class_name, "dining table");
+  EXPECT_EQ(objects[0].observations, 8);
+}
+
 TEST(SemnavFusion, ScatteredBlurredBoxesConfirmNothingWhereAgreeingOnesDo) {
   // Motion blur misplaces boxes: blurred observations scattered around a spot (each gating with the
   // hypothesis, none within the agreement bound) count 0.4 of a sighting each, so six of them

@@ -37,8 +37,14 @@ struct Hypothesis {
   double log_odds = 0.0;
   bool confirmed = false;
   bool touched = false;  // created or updated in the current frame: a merge candidate
+  // Evidence the creating observation did not count because its frame was blurred (1 - weight);
+  // granted once a later observation agrees with it (SemnavFusionOptions::blur_agree_chi2).
+  double withheld = 0.0;
   std::vector<ExtentSample> extents;       // the first kMaxExtents box-cloud extents
-  std::map<std::string, int> class_votes;  // sightings per detected class (after cross-class merges)
+  // Weighted sightings per detected class (after cross-class merges): a blurred frame's label counts
+  // its evidence weight, so a cluster of blurred boxes of a similar class does not outvote the sharp
+  // views of the object.
+  std::map<std::string, double> class_votes;
 };
 
 constexpr std::size_t kMaxExtents = 64;
@@ -131,7 +137,10 @@ class SemnavFusion final : public FusionBackend {
         // Motion blur misplaces boxes; a blurred observation that lands where the hypothesis already
         // is (within agree_chi2) is not misplaced and counts as a sharp one.
         const bool agrees = cost(i, assignment[i]) < options_.blur_agree_chi2;
-        Update(hypotheses_[h], z, agrees ? 1.0 : weight);
+        Update(hypotheses_[h], z, agrees ? 1.0 : weight, weight);
+        // Only a sharp frame's observation vindicates a blurred creator: two blurred boxes agreeing
+        // is what seed 002's blur cluster looks like.
+        if (agrees && weight == 1.0 && options_.blur_agree_grants_creator) GrantWithheld(hypotheses_[h]);
         hit[h] = 1;
       } else if (weight > 0.0) {
         Create(z, weight);
@@ -139,7 +148,10 @@ class SemnavFusion final : public FusionBackend {
     }
   }
 
-  void Update(Hypothesis& h, const projection::ObjectObservation& z, double weight) const {
+  // `weight`: the observation's existence evidence (1 for a sharp frame or an agreeing blurred one);
+  // `label_weight`: its frame's weight, for the class vote (agreement in place says nothing about the
+  // label of a blurred box).
+  void Update(Hypothesis& h, const projection::ObjectObservation& z, double weight, double label_weight) const {
     const Eigen::Matrix3d s = h.covariance + z.covariance;
     const Eigen::Matrix3d gain = h.covariance * s.inverse();
     h.mean += gain * (z.position - h.mean);
@@ -152,7 +164,7 @@ class SemnavFusion final : public FusionBackend {
     AddExtent(h, z);
     if (weight <= 0.0) return;
     h.sightings += weight;
-    ++h.class_votes[z.class_name];
+    h.class_votes[z.class_name] += label_weight;
     h.log_odds = std::min(h.log_odds + weight * options_.log_odds_hit, options_.log_odds_max);
   }
 
@@ -165,11 +177,21 @@ class SemnavFusion final : public FusionBackend {
     h.covariance = z.covariance;
     h.observations = 1;
     h.sightings = weight;
-    h.class_votes[z.class_name] = 1;
+    h.class_votes[z.class_name] = weight;
     h.log_odds = weight * options_.log_odds_hit;
+    h.withheld = 1.0 - weight;
     h.touched = true;
     AddExtent(h, z);
     hypotheses_.push_back(std::move(h));
+  }
+
+  // Agreement is symmetric: an observation landing where a blurred frame's observation created the
+  // hypothesis shows that one was not misplaced either, so it now counts as a sharp sighting.
+  void GrantWithheld(Hypothesis& h) const {
+    if (h.withheld <= 0.0) return;
+    h.sightings += h.withheld;
+    h.log_odds = std::min(h.log_odds + h.withheld * options_.log_odds_hit, options_.log_odds_max);
+    h.withheld = 0.0;
   }
 
   static void AddExtent(Hypothesis& h, const projection::ObjectObservation& z) {

@@ -60,6 +60,9 @@ struct CameraRig {
   Schedule schedule;
   bool depth;
   RenderOutput render;  // one per camera: buffers keep their size between frames
+  // The detector's random stream, one per camera: a change to one camera (mount, rate) leaves the
+  // other camera's detections as they were.
+  std::mt19937_64 detect_rng;
 };
 
 nlohmann::json SummaryJson(const SimulationSummary& s, const SimulatorOptions& o) {
@@ -94,8 +97,8 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
   const SimulatedDetector detector = SimulatedDetector::Create(options.detector).ValueOrThrow();
   const Scene scene(world);
   std::vector<CameraRig> rigs;
-  for (auto [name, spec, wanted, depth] : {std::tuple{"rgbd", &world.rgbd, options.rgbd, true},
-                                           std::tuple{"mono", &world.mono, options.mono, false}}) {
+  for (auto [name, spec, wanted, depth, salt] : {std::tuple{"rgbd", &world.rgbd, options.rgbd, true, 4},
+                                                 std::tuple{"mono", &world.mono, options.mono, false, 5}}) {
     if (!wanted || !spec->enabled) continue;
     Result<PinholeCamera> camera = PinholeCamera::Create(spec->intrinsics);
     if (!camera.ok()) {
@@ -103,7 +106,7 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
       error.field = std::string("sensors.") + name;
       return error;
     }
-    rigs.push_back({name, spec, *camera, {PeriodNs(spec->rate)}, depth, {}});
+    rigs.push_back({name, spec, *camera, {PeriodNs(spec->rate)}, depth, {}, Stream(options.seed, salt)});
   }
   const std::filesystem::path staging =
       out_dir.parent_path() / fmt::format(".{}.partial-{}", out_dir.filename().string(), ::getpid());
@@ -120,7 +123,7 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
                     {"robot_encoder_resolution", fmt::format("{}", robot.encoder_resolution)},
                     {"robot_gear_ratio", fmt::format("{}", robot.gear_ratio)}});
   std::mt19937_64 motion_rng = Stream(options.seed, 1), laser_rng = Stream(options.seed, 2),
-                  depth_rng = Stream(options.seed, 3), detect_rng = Stream(options.seed, 4);
+                  depth_rng = Stream(options.seed, 3);
   RouteFollower follower(robot, options.follower, route.waypoints);
   WheelEncoders encoders(robot, options.encoders);
   Pose2 truth(route.waypoints.front(), route.start_yaw);
@@ -174,7 +177,7 @@ Result<SimulationSummary> Simulate(const World& world, const std::string& world_
       t0 = Clock::now();
       // The detector reads the ideal render (ids), never the depth noise, so drawing the noise after
       // it changes nothing and lets frames whose depth is not written skip it.
-      frame.detections = detector.Detect(scene, rig.camera, frame.T_world_camera, render, twist.w, stamp, detect_rng);
+      frame.detections = detector.Detect(scene, rig.camera, frame.T_world_camera, render, twist.w, stamp, rig.detect_rng);
       summary.detections += static_cast<int>(frame.detections.size());
       summary.detect_seconds += Seconds(t0);
       t0 = Clock::now();
