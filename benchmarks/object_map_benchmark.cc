@@ -36,6 +36,9 @@
 // 1-2 projected detections (2 Hz camera, many views only while turning: blurred frames count 0.4),
 // which K = 3 cannot confirm. Measured with the mono camera at 4 Hz (a --world copy): mono semnav
 // 89.6 % / 93.4 % (before the blur rules of 2026-12-14); the rate is left at 2 Hz.
+// Ablations (--set): blur_evidence_weight=0.6 trades RGB-D precision for recall (seeds 1-10 94.8 % /
+// 96.3 %, held-out 93.5 % / 95.4 %; mono 93.5 % / 80.3 %): RGB-D's precision / recall frontier
+// straddles 95 / 95 within the seed-to-seed noise.
 // Projection + fusion with 20 detections: 0.14 ms per frame (rgbd, semnav), 0.35 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]
