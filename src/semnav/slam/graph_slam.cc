@@ -43,6 +43,7 @@ GraphSlam::Impl::Impl(const GraphSlamOptions& o) : options(o) {
   submap_options.insertion = o.insertion;
   submap_options.insertion.max_hit_range = o.max_range;
   submap_options.field = o.field;
+  submap_options.field_by_occupancy = o.front_end_field_by_occupancy;
 }
 
 GraphSlam::GraphSlam(const GraphSlamOptions& options) {

@@ -7,6 +7,7 @@
 
 #include "semnav/core/testing/shared_data.h"
 #include "semnav/io/carmen_log.h"
+#include "semnav/slam/internal/submap.h"
 #include "semnav/slam/rbpf.h"
 #include "semnav/slam/relations_metric.h"
 #include "semnav/slam/slam_runner.h"
@@ -116,6 +117,42 @@ TEST(SlamCommand, ALogWithoutScansIsAClearErrorAndWritesNothing) {
 }
 
 // The tiled export (what `semnav slam` writes, lean for big logs) is the grid's export, cell for cell.
+// A scan of one beam per angle in [first, last] (rad), every range `range` (m).
+msg::LaserScan FanScan(double first, double last, int beams, float range) {
+  msg::LaserScan scan;
+  scan.angle_min = static_cast<float>(first);
+  scan.angle_increment = beams > 1 ? static_cast<float>((last - first) / (beams - 1)) : 0.0f;
+  scan.angle_max = static_cast<float>(last);
+  scan.range_max = 20.0f;
+  scan.ranges.assign(static_cast<std::size_t>(beams), range);
+  return scan;
+}
+
+TEST(Submap, ActiveFieldWeightsKernelsByOccupancyProbability) {
+  // From (0.025, 0.025), the centre of a 5 cm cell: an arc of radius 2 m hit by three scans, and one
+  // cell straight up at 1.5 m (outside the arc's rays) hit once. The arc's cells have log-odds
+  // 3 * 0.847, the single cell 0.847, so with the weighting their field peaks are 255 P =
+  // 255 (1 - 1 / (1 + e^2.54)) = 236 and 255 * 0.7 = 178, the next cell up the beam 255 e^-0.5 P.
+  for (const bool weighted : {true, false}) {
+    internal::SubmapOptions options;
+    options.field_by_occupancy = weighted;
+    const Pose2 pose(0.025, 0.025, 0.0);
+    internal::Submap submap(pose, options);
+    for (int i = 0; i < 3; ++i) submap.Insert(FanScan(-0.3, 0.3, 61, 2.0f), pose);
+    submap.Insert(FanScan(kPi / 2, kPi / 2, 1, 1.5f), pose);
+    const LikelihoodField& field = submap.field();
+    const auto value_at = [&field](double x, double y) {
+      const Eigen::Vector2d c = (Eigen::Vector2d(x, y) - field.origin()) / field.resolution();
+      return static_cast<int>(field.Cell(static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))));
+    };
+    const double p3 = weighted ? 1.0 - 1.0 / (1.0 + std::exp(3.0 * 0.847)) : 1.0;
+    const double p1 = weighted ? 1.0 - 1.0 / (1.0 + std::exp(0.847)) : 1.0;
+    EXPECT_NEAR(value_at(2.025, 0.025), 255.0 * p3, 1.5) << "weighted " << weighted;
+    EXPECT_NEAR(value_at(0.025, 1.525), 255.0 * p1, 1.5) << "weighted " << weighted;
+    EXPECT_NEAR(value_at(0.025, 1.575), 255.0 * std::exp(-0.5) * p1, 1.5) << "weighted " << weighted;
+  }
+}
+
 TEST(GraphSlam, TiledMapMessageEqualsTheGridsExport) {
   SEMNAV_REQUIRE_SHARED_DATA(shared);
   std::vector<io::CarmenLaser> scans = io::LoadScans(shared / "datasets/laser/intel/intel.clf.gz");

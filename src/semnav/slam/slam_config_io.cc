@@ -22,6 +22,7 @@ Table GraphTable(GraphSlamOptions* o) {
           {"max_range", Set(&o->max_range)},
           {"sigma", Set(&o->field.sigma)},
           {"field_max_distance", Set(&o->field.max_distance)},
+          {"front_end_field_by_occupancy", Set(&o->front_end_field_by_occupancy)},
           {"front_end_translation_weight", Set(&o->front_end.translation_weight)},
           {"front_end_rotation_weight", Set(&o->front_end.rotation_weight)},
           {"front_end_max_iterations", Set(&o->front_end.max_iterations)},

@@ -37,12 +37,15 @@ void Submap::SyncFieldBounds() {
 }
 
 void Submap::Stamp(const CellIndex& cell) {
+  // Kernel values scaled in 1/256 steps (integer arithmetic in the inner loop).
+  const int scale =
+      options_.field_by_occupancy ? static_cast<int>(std::lround(256.0 * grid_->Probability(cell))) : 256;
   for (const KernelCell& k : kernel_) {
     const int x = cell.x + k.dx;
     const int y = cell.y + k.dy;
     if (x < 0 || y < 0 || x >= field_.width() || y >= field_.height()) continue;
     std::uint8_t& v = field_.MutableCell(x, y);
-    v = std::max(v, k.value);
+    v = std::max(v, static_cast<std::uint8_t>(std::min(255, (k.value * scale + 128) >> 8)));
   }
 }
 

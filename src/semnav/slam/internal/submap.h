@@ -4,7 +4,14 @@
 // consecutive scans at their front-end (local frame) poses, plus the likelihood field the next scans
 // are matched against. While a submap is active its field is updated incrementally: each cell that
 // becomes occupied stamps its Gaussian kernel into the field (a windowed exact distance transform,
-// cheaper than recomputing the whole transform after every scan). When it is finished the field is
+// cheaper than recomputing the whole transform after every scan). With
+// `field_by_occupancy` the kernel is scaled by the cell's occupancy probability,
+//   f(w) = max_c P(c occupied) exp(-d(w, c)^2 / 2 sigma^2),
+// re-stamped as the probability grows: a cell hit once (a noisy return beside the wall, something
+// passing by) attracts less than one hit by every scan, so the field's ridge follows the surface the
+// scans agree on instead of a plateau as wide as the scatter of the returns (the probability grid of
+// Hess et al. §IV, whose scan matcher maximises the occupancy probability at the points, carried
+// over to the likelihood field of Thrun et al. §6.4). When it is finished the field is
 // recomputed from the final occupancy through the exact distance transform (so cells that later
 // turned free, e.g. people walking by, no longer attract), cropped, and the log-odds grid is freed.
 
@@ -25,6 +32,7 @@ struct SubmapOptions {
   grid::OccupancyGridOptions grid;
   grid::ScanInsertionOptions insertion;
   LikelihoodFieldOptions field;
+  bool field_by_occupancy = true;  // scale the active field's kernels by P(occupied), see above
 };
 
 class Submap {
