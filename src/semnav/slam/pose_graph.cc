@@ -28,6 +28,41 @@ double HuberCost(double chi2, double delta) {
   return norm <= delta ? chi2 : 2.0 * delta * norm - delta * delta;
 }
 
+// Adds edge e's Gauss-Newton terms (Huber-weighted J^T Omega J and J^T Omega e) at poses pa, pb.
+void AddToNormalEquations(const PoseGraphEdge& e, const Pose2& pa, const Pose2& pb,
+                          std::vector<Eigen::Triplet<double>>& triplets, Eigen::VectorXd& g) {
+  const Eigen::Vector3d err = EdgeError(pa, pb, e.measurement);
+  const double w = HuberWeight(err.dot(e.information * err), e.huber_delta);
+  const Eigen::Matrix3d omega = w * e.information;
+  // Jacobians of the error w.r.t. (t_a, theta_a) and (t_b, theta_b).
+  const Eigen::Matrix2d RzT = Rot(e.measurement.theta()).transpose();
+  const Eigen::Matrix2d RaT = Rot(pa.theta()).transpose();
+  Eigen::Matrix2d dRaT;
+  dRaT << -std::sin(pa.theta()), std::cos(pa.theta()), -std::cos(pa.theta()), -std::sin(pa.theta());
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();
+  A.topLeftCorner<2, 2>() = -RzT * RaT;
+  A.block<2, 1>(0, 2) = RzT * dRaT * (pb.translation() - pa.translation());
+  A(2, 2) = -1.0;
+  B.topLeftCorner<2, 2>() = RzT * RaT;
+  B(2, 2) = 1.0;
+  const Eigen::Matrix3d blocks[2][2] = {{A.transpose() * omega * A, A.transpose() * omega * B},
+                                        {B.transpose() * omega * A, B.transpose() * omega * B}};
+  const int idx[2] = {3 * e.a, 3 * e.b};
+  // Only the lower triangle: SimplicialLDLT (UpLo = Lower) reads nothing else, and half the
+  // triplets halve the peak memory of the solve.
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          if (idx[r] + i >= idx[c] + j) triplets.emplace_back(idx[r] + i, idx[c] + j, blocks[r][c](i, j));
+        }
+      }
+    }
+  }
+  g.segment<3>(idx[0]) += A.transpose() * omega * err;
+  g.segment<3>(idx[1]) += B.transpose() * omega * err;
+}
+
 }  // namespace
 
 Eigen::Vector3d EdgeError(const Pose2& a, const Pose2& b, const Pose2& z) {
@@ -68,40 +103,7 @@ PoseGraphSummary PoseGraph::Optimize(const PoseGraphOptimizeOptions& options) {
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(edges_.size() * 21 + static_cast<std::size_t>(n));
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-    for (const PoseGraphEdge& e : edges_) {
-      const Pose2& pa = pose(e.a);
-      const Pose2& pb = pose(e.b);
-      const Eigen::Vector3d err = EdgeError(pa, pb, e.measurement);
-      const double w = HuberWeight(err.dot(e.information * err), e.huber_delta);
-      const Eigen::Matrix3d omega = w * e.information;
-      // Jacobians of the error w.r.t. (t_a, theta_a) and (t_b, theta_b).
-      const Eigen::Matrix2d RzT = Rot(e.measurement.theta()).transpose();
-      const Eigen::Matrix2d RaT = Rot(pa.theta()).transpose();
-      Eigen::Matrix2d dRaT;
-      dRaT << -std::sin(pa.theta()), std::cos(pa.theta()), -std::cos(pa.theta()), -std::sin(pa.theta());
-      Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();
-      A.topLeftCorner<2, 2>() = -RzT * RaT;
-      A.block<2, 1>(0, 2) = RzT * dRaT * (pb.translation() - pa.translation());
-      A(2, 2) = -1.0;
-      B.topLeftCorner<2, 2>() = RzT * RaT;
-      B(2, 2) = 1.0;
-      const Eigen::Matrix3d blocks[2][2] = {{A.transpose() * omega * A, A.transpose() * omega * B},
-                                            {B.transpose() * omega * A, B.transpose() * omega * B}};
-      const int idx[2] = {3 * e.a, 3 * e.b};
-      // Only the lower triangle: SimplicialLDLT (UpLo = Lower) reads nothing else, and half the
-      // triplets halve the peak memory of the solve.
-      for (int r = 0; r < 2; ++r) {
-        for (int c = 0; c < 2; ++c) {
-          for (int i = 0; i < 3; ++i) {
-            for (int j = 0; j < 3; ++j) {
-              if (idx[r] + i >= idx[c] + j) triplets.emplace_back(idx[r] + i, idx[c] + j, blocks[r][c](i, j));
-            }
-          }
-        }
-      }
-      g.segment<3>(idx[0]) += A.transpose() * omega * err;
-      g.segment<3>(idx[1]) += B.transpose() * omega * err;
-    }
+    for (const PoseGraphEdge& e : edges_) AddToNormalEquations(e, pose(e.a), pose(e.b), triplets, g);
     // Gauge: a stiff prior on the fixed vertex; damping on the diagonal (Levenberg).
     for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, lambda + (i / 3 == fixed_ ? 1e12 : 0.0));
     Eigen::SparseMatrix<double> H(n, n);
