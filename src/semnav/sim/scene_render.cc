@@ -206,8 +206,7 @@ void Scene::Render(const PinholeCamera& camera, const Pose3& T_world_camera, boo
     }
     internal::RasterizeBox(target, box, T_camera_world, o, static_cast<int>(b), &out.unoccluded_pixels[b]);
   }
-  // Without a branch the compiler vectorises the division (it was a third of this function): pixels
-  // that saw nothing get inf here and depth 0 in FinishRender, by their id.
+  // No branch per pixel: pixels that saw nothing get inf here and depth 0 in FinishRender, by their id.
   for (std::size_t i = 0; i < n; ++i) z[i] = 1.0f / inverse_depth[i];
   FinishRender(*this, camera, T_world_camera, colour, z, face, out);
 }

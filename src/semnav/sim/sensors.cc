@@ -82,9 +82,9 @@ void ApplyDepthNoise(const DepthNoiseOptions& options, double min_depth, double 
     float* out = depth.ptr<float>(v);
     for (int u = 0; u < depth.cols; ++u) {
       const float z = row[u];
-      // Two 32-bit draws per pixel: 16 bits (the low bytes) decide a hole, 4 x 12 bits sum to an approximately
-      // Gaussian deviate (Irwin-Hall, scaled to unit variance); a normal_distribution per pixel cost
-      // more than the rendering.
+      // Two 32-bit draws per pixel: 16 bits (their low bytes) decide a hole, 4 x 12 bits sum to an
+      // approximately Gaussian deviate (Irwin-Hall, scaled to unit variance); a normal_distribution
+      // per pixel cost more than the rendering.
       const std::uint32_t r1 = pixel_rng.next();
       const std::uint32_t r2 = pixel_rng.next();
       const std::uint32_t sum = (r1 >> 20) + ((r1 >> 8) & 0xFFF) + (r2 >> 20) + ((r2 >> 8) & 0xFFF);
