@@ -53,9 +53,9 @@ struct FloorRayOptions {
 };
 
 // Seed 002's plotting rules (the defaults above: bottom third, 80 px margins, fixed pixel noise, no
-// size check) or semnav's: the bottom 60 % of the image (floor points out to ~3.3 m for the built-in
-// world's mono mount), 20 px margins (a box cut by the border has no bottom-centre), points at most
-// 5 m away, box-relative pixel noise and the implied-size check.
+// size check) or semnav's: the whole image (every floor point below the horizon), 20 px margins (a
+// box cut by the border has no bottom-centre), points at most 6 m away, box-relative pixel noise
+// (relative_sigma_v 0.05) and the implied-size check.
 enum class PlottingRules { kSeed002, kSemnav };
 void ApplyPlottingRules(PlottingRules rules, FloorRayOptions& options);
 

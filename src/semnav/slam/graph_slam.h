@@ -36,11 +36,11 @@ struct GraphSlamOptions {
   double max_range = 30.0;         // m: returns beyond are not used (noisy at grazing angles)
   LikelihoodFieldOptions field;    // sigma / cut-off of the matching fields
   // The active submaps' fields (the front end's targets) weight each occupied cell's kernel by its
-  // occupancy probability (internal/submap.h). Measured (2026-12-14, benchmarks/slam_benchmark.sh):
-  // intel 0.0197 -> 0.0184 m, aces 0.0378 -> 0.0358, mit-csail 0.0296 -> 0.0284; simulator route,
-  // mean error over seeds 1-8 0.125 -> 0.109 m; one registration (slam_registration_benchmark, from
-  // an offset) 0.146 -> 0.122 deg. Finished submaps keep the exact distance transform of their
-  // final occupancy (weighting them too changed nothing measurable).
+  // occupancy probability (internal/submap.h). Its effect is measured in benchmarks/slam_benchmark.sh
+  // (the real logs: intel 0.0197 -> 0.0182 m, aces 0.0378 -> 0.0360, mit-csail 0.0296 -> 0.0280) and
+  // benchmarks/slam_registration_benchmark.cc (one registration from an offset: 0.146 -> 0.121 deg).
+  // Finished submaps keep the exact distance transform of their final occupancy (weighting them too
+  // changed nothing measurable).
   bool front_end_field_by_occupancy = true;
   // Front end.
   // Gauss-Newton; prior weights towards the odometry prediction. The prior matters where the scan
