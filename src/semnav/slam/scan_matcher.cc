@@ -95,42 +95,44 @@ FieldPyramid::FieldPyramid(const LikelihoodField& field, int levels) : field_(&f
   Level& base = levels_[0];
   base.width = field.width();
   base.height = field.height();
-  base.values = field.values();
+  base.data = field.values().data();
+  if (field.empty()) {
+    for (Level& l : levels_) l = Level{};
+    return;
+  }
   for (int h = 1; h < levels; ++h) {
     const Level& prev = levels_[static_cast<std::size_t>(h - 1)];
     Level& l = levels_[static_cast<std::size_t>(h)];
     const int half = 1 << (h - 1);
     l.pad = (1 << h) - 1;
-    l.width = field.width() + l.pad;
-    l.height = field.height() + l.pad;
-    // M_h(x, y) = max over M_{h-1} at x, x + half and y, y + half (separable: x pass, then y pass).
-    // Level h cell (u, v) is base cell (u - pad_h, v - pad_h); in level h-1 that is index
-    // (u - pad_h + pad_{h-1}) = u - half, so the two taps are u - half and u.
-    std::vector<std::uint8_t> tmp(static_cast<std::size_t>(l.width) * prev.height, 0);
-    for (int v = 0; v < prev.height; ++v) {
-      const std::uint8_t* src = prev.values.data() + static_cast<std::size_t>(v) * prev.width;
-      std::uint8_t* dst = tmp.data() + static_cast<std::size_t>(v) * l.width;
-      for (int u = 0; u < l.width; ++u) {
-        const int a = u - half;
-        const std::uint8_t va = (a >= 0 && a < prev.width) ? src[a] : 0;
-        const std::uint8_t vb = u < prev.width ? src[u] : 0;
-        dst[u] = std::max(va, vb);
-      }
-    }
-    l.values.assign(static_cast<std::size_t>(l.width) * l.height, 0);
-    for (int v = 0; v < l.height; ++v) {
-      const int a = v - half;
-      const std::uint8_t* ra = (a >= 0 && a < prev.height) ? tmp.data() + static_cast<std::size_t>(a) * l.width : nullptr;
-      const std::uint8_t* rb = v < prev.height ? tmp.data() + static_cast<std::size_t>(v) * l.width : nullptr;
-      std::uint8_t* dst = l.values.data() + static_cast<std::size_t>(v) * l.width;
-      for (int u = 0; u < l.width; ++u) dst[u] = std::max(ra ? ra[u] : std::uint8_t{0}, rb ? rb[u] : std::uint8_t{0});
-    }
+    l.width = prev.width + half;
+    l.height = prev.height + half;
+    // M_h(u) = max(M_{h-1}(u - half), M_{h-1}(u)) in level indices (level h cell u is base cell
+    // u - pad_h, in level h-1 that is index u - half), zero outside: separable, an x pass then a y
+    // pass, each the element-wise maximum of two shifted views plus the two border strips that only
+    // one view covers. cv::max runs it in SIMD (the scalar loop with bounds checks per cell was half of
+    // graph SLAM's CPU time on aces). prev.width >= half always (width >= 1 plus pad_{h-1} = half - 1).
+    const cv::Mat src(prev.height, prev.width, CV_8UC1, const_cast<std::uint8_t*>(prev.data));
+    cv::Mat tmp(prev.height, l.width, CV_8UC1);
+    const int pw = prev.width;
+    // (Named destination views: cv:: also imports std::max, which would take a temporary.)
+    cv::Mat tmp_both = tmp.colRange(half, pw);
+    cv::max(src.colRange(0, pw - half), src.colRange(half, pw), tmp_both);
+    src.colRange(0, half).copyTo(tmp.colRange(0, half));
+    src.colRange(pw - half, pw).copyTo(tmp.colRange(pw, pw + half));
+    l.storage.create(l.height, l.width, CV_8UC1);
+    const int ph = prev.height;
+    cv::Mat level_both = l.storage.rowRange(half, ph);
+    cv::max(tmp.rowRange(0, ph - half), tmp.rowRange(half, ph), level_both);
+    tmp.rowRange(0, half).copyTo(l.storage.rowRange(0, half));
+    tmp.rowRange(ph - half, ph).copyTo(l.storage.rowRange(ph, ph + half));
+    l.data = l.storage.ptr<std::uint8_t>(0);
   }
 }
 
 std::size_t FieldPyramid::MemoryBytes() const {
   std::size_t bytes = 0;
-  for (const Level& l : levels_) bytes += l.values.capacity();
+  for (const Level& l : levels_) bytes += l.storage.total();
   return bytes;
 }
 

@@ -9,6 +9,7 @@
 //    optional prior towards a predicted pose (odometry), which also gives the pose covariance.
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
 
@@ -44,7 +45,8 @@ ScanMatchResult RefineScanMatch(const LikelihoodField& field, const std::vector<
 double ScoreScan(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points, const Pose2& pose);
 
 // Max-pooled levels of a field: level h holds, for each cell (x, y), the maximum of the field over
-// [x, x + 2^h) x [y, y + 2^h).
+// [x, x + 2^h) x [y, y + 2^h). Level 0 is the field itself (not copied: the field must outlive the
+// pyramid and stay unchanged).
 class FieldPyramid {
  public:
   FieldPyramid(const LikelihoodField& field, int levels);
@@ -55,7 +57,7 @@ class FieldPyramid {
     const int u = x + l.pad;
     const int v = y + l.pad;
     if (u < 0 || v < 0 || u >= l.width || v >= l.height) return 0;
-    return l.values[static_cast<std::size_t>(v) * l.width + u];
+    return l.data[static_cast<std::size_t>(v) * static_cast<std::size_t>(l.width) + static_cast<std::size_t>(u)];
   }
   const LikelihoodField& field() const { return *field_; }
   std::size_t MemoryBytes() const;
@@ -65,7 +67,8 @@ class FieldPyramid {
     int pad = 0;  // 2^h - 1 cells below x = 0 / y = 0
     int width = 0;
     int height = 0;
-    std::vector<std::uint8_t> values;
+    const std::uint8_t* data = nullptr;  // row-major, width x height
+    cv::Mat storage;                     // owns data (levels >= 1)
   };
   const LikelihoodField* field_;
   std::vector<Level> levels_;
