@@ -44,6 +44,7 @@ GraphSlam::Impl::Impl(const GraphSlamOptions& o) : options(o) {
   submap_options.insertion.max_hit_range = o.max_range;
   submap_options.field = o.field;
   submap_options.field_by_occupancy = o.front_end_field_by_occupancy;
+  submap_options.sub_cell_field = o.sub_cell_field;
 }
 
 GraphSlam::GraphSlam(const GraphSlamOptions& options) {

@@ -42,6 +42,12 @@ struct GraphSlamOptions {
   // Finished submaps keep the exact distance transform of their final occupancy (weighting them too
   // changed nothing measurable).
   bool front_end_field_by_occupancy = true;
+  // Every field (active and finished submaps) centres each occupied cell's kernel on the mean of the
+  // hits that fell into it instead of on the cell centre: the surface is not quantised to the cells
+  // (internal/submap.h). Measured in benchmarks/slam_benchmark.sh (intel 0.0183 -> 0.0176 m, aces
+  // 0.0357 -> 0.0349, mit-csail 0.0290 -> 0.0276) and slam_registration_benchmark.cc (one
+  // registration: 11.7 -> 8.9 mm, 0.123 -> 0.111 deg on seed 1).
+  bool sub_cell_field = true;
   // Front end.
   // Gauss-Newton; prior weights towards the odometry prediction. The prior matters where the scan
   // alone is degenerate (long corridors: nothing constrains the pose along them), so it is an order

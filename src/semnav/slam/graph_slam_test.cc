@@ -136,6 +136,7 @@ TEST(Submap, ActiveFieldWeightsKernelsByOccupancyProbability) {
   for (const bool weighted : {true, false}) {
     internal::SubmapOptions options;
     options.field_by_occupancy = weighted;
+    options.sub_cell_field = false;  // cell-centred kernels: the peaks are the cells' own values
     const Pose2 pose(0.025, 0.025, 0.0);
     internal::Submap submap(pose, options);
     for (int i = 0; i < 3; ++i) submap.Insert(FanScan(-0.3, 0.3, 61, 2.0f), pose);
@@ -150,6 +151,43 @@ TEST(Submap, ActiveFieldWeightsKernelsByOccupancyProbability) {
     EXPECT_NEAR(value_at(2.025, 0.025), 255.0 * p3, 1.5) << "weighted " << weighted;
     EXPECT_NEAR(value_at(0.025, 1.525), 255.0 * p1, 1.5) << "weighted " << weighted;
     EXPECT_NEAR(value_at(0.025, 1.575), 255.0 * std::exp(-0.5) * p1, 1.5) << "weighted " << weighted;
+  }
+}
+
+TEST(Submap, SubCellFieldCentresKernelsOnTheMeanHit) {
+  // A straight wall at x = 2.012 m seen from (0.025, 0.025) by three identical scans of 41 beams
+  // over +-0.2 rad: the wall cell of the robot's row, x in [2.00, 2.05), gets the hits of the beams
+  // at 0 and +-0.01 rad, whose mean is (2.012, 0.025), 13 mm short of the cell centre. With sub-cell
+  // kernels that cell and its row neighbours (centres 1.975 and 2.075) read 255 P exp(-d^2 / 2 sigma^2)
+  // of their distances to the mean hit (13, 37 and 63 mm), P = 1 - 1 / (1 + e^(3 * 0.847)) in the
+  // active field and 1 in the finished one; cell-centred kernels read distances 0, 50 and 50 mm.
+  for (const bool sub_cell : {true, false}) {
+    internal::SubmapOptions options;
+    options.sub_cell_field = sub_cell;
+    const Pose2 pose(0.025, 0.025, 0.0);
+    internal::Submap submap(pose, options);
+    msg::LaserScan scan = FanScan(-0.2, 0.2, 41, 1.0f);
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      scan.ranges[i] = static_cast<float>((2.012 - 0.025) / std::cos(scan.BeamAngle(i)));
+    }
+    for (int i = 0; i < 3; ++i) submap.Insert(scan, pose);
+    const double sigma = options.field.sigma;
+    const auto expected = [&](double d, double p) { return 255.0 * p * std::exp(-0.5 * d * d / (sigma * sigma)); };
+    const auto value_at = [&submap](double x, double y) {
+      const LikelihoodField& field = submap.field();
+      const Eigen::Vector2d c = (Eigen::Vector2d(x, y) - field.origin()) / field.resolution();
+      return static_cast<int>(field.Cell(static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))));
+    };
+    const std::vector<double> distances = sub_cell ? std::vector<double>{0.013, 0.037, 0.063}
+                                                   : std::vector<double>{0.0, 0.05, 0.05};
+    const double p3 = 1.0 - 1.0 / (1.0 + std::exp(3.0 * 0.847));
+    for (const double p : {p3, 1.0}) {
+      if (p == 1.0) submap.Finish();
+      const std::string where = std::string(sub_cell ? "sub-cell" : "cell-centred") + (p == 1.0 ? ", finished" : ", active");
+      EXPECT_NEAR(value_at(2.025, 0.025), expected(distances[0], p), 1.5) << where;
+      EXPECT_NEAR(value_at(1.975, 0.025), expected(distances[1], p), 1.5) << where;
+      EXPECT_NEAR(value_at(2.075, 0.025), expected(distances[2], p), 1.5) << where;
+    }
   }
 }
 

@@ -23,6 +23,7 @@ Table GraphTable(GraphSlamOptions* o) {
           {"sigma", Set(&o->field.sigma)},
           {"field_max_distance", Set(&o->field.max_distance)},
           {"front_end_field_by_occupancy", Set(&o->front_end_field_by_occupancy)},
+          {"sub_cell_field", Set(&o->sub_cell_field)},
           {"front_end_translation_weight", Set(&o->front_end.translation_weight)},
           {"front_end_rotation_weight", Set(&o->front_end.rotation_weight)},
           {"front_end_max_iterations", Set(&o->front_end.max_iterations)},

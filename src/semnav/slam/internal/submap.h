@@ -11,13 +11,25 @@
 // passing by) attracts less than one hit by every scan, so the field's ridge follows the surface the
 // scans agree on instead of a plateau as wide as the scatter of the returns (the probability grid of
 // Hess et al. §IV, whose scan matcher maximises the occupancy probability at the points, carried
-// over to the likelihood field of Thrun et al. §6.4). When it is finished the field is
-// recomputed from the final occupancy through the exact distance transform (so cells that later
-// turned free, e.g. people walking by, no longer attract), cropped, and the log-odds grid is freed.
+// over to the likelihood field of Thrun et al. §6.4). With `sub_cell_field` each occupied cell's
+// kernel is centred on the mean of the beam endpoints that fell into it (a running sum per hit cell)
+// instead of on the cell centre, so d(w, c) above is the distance to where the surface was seen, not
+// to a 5 cm lattice point: a wall 2 cm off the cell centres no longer pulls the scan 2 cm (the
+// quantisation of the surface was a quarter of the front end's registration error,
+// benchmarks/slam_registration_benchmark.cc). The field extends the grid by the kernel radius, so
+// a wall at the grid's edge gets its whole kernel. When it is finished the field is
+// recomputed from the final occupancy (so cells that later turned free, e.g. people walking by, no
+// longer attract): the exact distance transform of the occupied cells, or with sub-cell kernels the
+// maximum of the unweighted kernels at the mean hits (= the Gaussian of the distance to the nearest
+// one); then it is cropped, and the log-odds grid and hit sums are freed.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "semnav/core/pose2.h"
 #include "semnav/grid/occupancy_grid.h"
@@ -33,6 +45,9 @@ struct SubmapOptions {
   grid::ScanInsertionOptions insertion;
   LikelihoodFieldOptions field;
   bool field_by_occupancy = true;  // scale the active field's kernels by P(occupied), see above
+  // Kernels centred on the mean of the hits that fell into each occupied cell instead of the cell
+  // centre (active and finished fields), see Submap.
+  bool sub_cell_field = true;
 };
 
 class Submap {
@@ -60,6 +75,12 @@ class Submap {
  private:
   void SyncFieldBounds();
   void Stamp(const CellIndex& cell);
+  // Sub-cell kernel of value scale/256 * K(|q - centre|) at every field cell q near `centre` (world).
+  void StampAt(const Eigen::Vector2d& centre, int scale);
+  std::uint64_t HitKey(const CellIndex& cell) const;
+  // Where the kernel of an occupied cell is centred: the mean hit, or the cell centre.
+  Eigen::Vector2d KernelCentre(const CellIndex& cell) const;
+  void FinishSubCell(const std::vector<cv::Point>& occupied);
 
   Pose2 anchor_;
   SubmapOptions options_;
@@ -71,6 +92,18 @@ class Submap {
     std::uint8_t value;
   };
   std::vector<KernelCell> kernel_;
+  int field_margin_ = 0;  // cells the field extends beyond the grid on each side (kernel radius + 1)
+  // Sum of the hit points per occupied cell, keyed by the world-aligned cell (HitKey): sparse, only
+  // the cells hit so far (a few thousand per submap); freed by Finish().
+  struct HitSum {
+    double x = 0.0;
+    double y = 0.0;
+    int n = 0;
+  };
+  std::unordered_map<std::uint64_t, HitSum> hits_;
+  // Field byte by squared distance in cells, in 1/kSquaredSteps steps (sub-cell stamps).
+  static constexpr int kSquaredSteps = 64;
+  std::vector<std::uint8_t> by_squared_distance_;
   int num_scans_ = 0;
   bool finished_ = false;
 };
