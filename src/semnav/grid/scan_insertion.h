@@ -9,7 +9,9 @@
 // and never mark; invalid readings (NaN, below range_min) are skipped.
 
 #include <Eigen/Core>
-#include <functional>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <optional>
 
 #include "semnav/core/pose2.h"
@@ -50,8 +52,38 @@ ScanInsertionStats InsertScan(const msg::LaserScan& scan, const Pose2& T_map_las
 
 // Visits, in order, every cell the segment from `start` to `end` passes through (Amanatides & Woo's
 // exact traversal), excluding the cell that contains `end`. Coordinates are in the grid's world
-// frame; cells may lie outside the grid's current bounds.
+// frame; cells may lie outside the grid's current bounds. A template (not std::function): it runs for
+// every cell of every beam of every particle's map, and the call through std::function cost 20 % of
+// the particle filter's time (perf on aces).
+template <typename Visit>
 void TraverseRay(const Eigen::Vector2d& start, const Eigen::Vector2d& end, const Eigen::Vector2d& origin,
-                 double resolution, const std::function<void(const CellIndex&)>& visit);
+                 double resolution, Visit&& visit) {
+  // Work in cell units: cell (i, j) is the unit square [i, i + 1) x [j, j + 1).
+  const Eigen::Vector2d a = (start - origin) / resolution;
+  const Eigen::Vector2d b = (end - origin) / resolution;
+  CellIndex cell{static_cast<int>(std::floor(a.x())), static_cast<int>(std::floor(a.y()))};
+  const CellIndex last{static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y()))};
+  const Eigen::Vector2d d = b - a;
+  const int step_x = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
+  const int step_y = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Parametric distance t in [0, 1] along the segment to the next vertical / horizontal cell border.
+  double t_max_x = step_x == 0 ? kInf : ((step_x > 0 ? cell.x + 1.0 : cell.x) - a.x()) / d.x();
+  double t_max_y = step_y == 0 ? kInf : ((step_y > 0 ? cell.y + 1.0 : cell.y) - a.y()) / d.y();
+  const double t_delta_x = step_x == 0 ? kInf : std::abs(1.0 / d.x());
+  const double t_delta_y = step_y == 0 ? kInf : std::abs(1.0 / d.y());
+  // Bounded by the number of borders the segment can cross (guards against floating-point drift).
+  const int max_steps = std::abs(last.x - cell.x) + std::abs(last.y - cell.y);
+  for (int steps = 0; steps <= max_steps && !(cell == last); ++steps) {
+    visit(cell);
+    if (t_max_x < t_max_y) {
+      cell.x += step_x;
+      t_max_x += t_delta_x;
+    } else {
+      cell.y += step_y;
+      t_max_y += t_delta_y;
+    }
+  }
+}
 
 }  // namespace semnav::grid

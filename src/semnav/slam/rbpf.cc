@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <unordered_set>
@@ -61,6 +62,7 @@ struct Rbpf::Impl {
     grid.resolution = o.resolution;
     insertion = o.insertion;
     insertion.max_hit_range = o.max_range;
+    for (int v = 0; v < 256; ++v) log_field[static_cast<std::size_t>(v)] = std::log(std::max(v, 1) / 255.0);
   }
 
   RbpfOptions options;
@@ -69,6 +71,7 @@ struct Rbpf::Impl {
   LikelihoodFieldOptions field;
   grid::OccupancyGridOptions grid;
   grid::ScanInsertionOptions insertion;
+  std::array<double, 256> log_field{};  // log(max(v, 1) / 255) of each field byte v
   std::vector<Particle> particles;
   std::vector<Pose2> odometry;  // per scan
   Pose2 last_update_odometry;
@@ -77,12 +80,7 @@ struct Rbpf::Impl {
 
   // Sum over the (skipped) beams of log f at pose, f from the map's field (floor at 1/255).
   double LogLikelihood(const internal::TiledMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& pose) const {
-    double sum = 0.0;
-    for (const Eigen::Vector2d& p : points) {
-      const std::uint8_t v = map.Field(map.WorldToCell(pose * p));
-      sum += std::log((std::max<int>(v, 1)) / 255.0);
-    }
-    return sum / options.likelihood_gain;
+    return map.SumOverField(points, pose, log_field) / options.likelihood_gain;
   }
   // log p(x | x_{t-1}, u) up to a constant shared by all particles: a Gaussian on x relative to the
   // noise-free prediction, in its frame, with the alpha spreads of the whole increment (translation

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 namespace semnav::slam::internal {
 namespace {
@@ -29,6 +28,30 @@ std::uint8_t TiledMap::Field(const CellIndex& c) const {
   const auto it = tiles_.find(Key(FloorDiv(c.x, kTileBits), FloorDiv(c.y, kTileBits)));
   if (it == tiles_.end()) return 0;
   return it->second->field[static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x))];
+}
+
+double TiledMap::SumOverField(const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
+                              const std::array<double, 256>& table) const {
+  // Same arithmetic as Pose2::operator*(Vector2d), so scores equal the per-point formulation exactly.
+  const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
+  const double x = pose.x(), y = pose.y();
+  std::int64_t key = 0;
+  const Tile* tile = nullptr;
+  bool cached = false;
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const CellIndex cell = WorldToCell(Eigen::Vector2d(x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()));
+    const std::int64_t k = Key(FloorDiv(cell.x, kTileBits), FloorDiv(cell.y, kTileBits));
+    if (!cached || k != key) {
+      const auto it = tiles_.find(k);
+      tile = it == tiles_.end() ? nullptr : it->second.get();
+      key = k;
+      cached = true;
+    }
+    const std::uint8_t v = tile == nullptr ? 0 : tile->field[static_cast<std::size_t>(Mod(cell.y) * kTileSize + Mod(cell.x))];
+    sum += table[v];
+  }
+  return sum;
 }
 
 TiledMap::Tile* TiledMap::MutableTile(int tx, int ty) {
@@ -77,22 +100,44 @@ void TiledMap::InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
     }
   }
   // Like GMapping, every beam updates the cells it crosses (no once-per-scan bookkeeping, which would
-  // cost a hash lookup per cell per particle); a cell hit by this scan is never cleared by it.
-  std::unordered_set<std::int64_t> hit_cells;
+  // cost a lookup per cell per particle); a cell hit by this scan is never cleared by it. Hit cells are
+  // marked in a dense scratch raster over their bounding box (a hash-set lookup per traversed cell was
+  // most of the insertion's cost); the marks are removed again afterwards, so the raster stays zero.
+  std::vector<CellIndex> hit_cells;
+  CellIndex low{1 << 30, 1 << 30}, high{-(1 << 30), -(1 << 30)};
   for (const auto& [end, hit] : beams) {
     if (!hit) continue;
     const CellIndex c = WorldToCell(end);
-    if (!hit_cells.insert(Key(c.x, c.y)).second) continue;
+    hit_cells.push_back(c);
+    low = {std::min(low.x, c.x), std::min(low.y, c.y)};
+    high = {std::max(high.x, c.x), std::max(high.y, c.y)};
+  }
+  const int width = hit_cells.empty() ? 0 : high.x - low.x + 1;
+  const int height = hit_cells.empty() ? 0 : high.y - low.y + 1;
+  thread_local std::vector<std::uint8_t> marks;
+  if (marks.size() < static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+    marks.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  }
+  const auto mark = [&](const CellIndex& c) -> std::uint8_t* {
+    if (c.x < low.x || c.x > high.x || c.y < low.y || c.y > high.y) return nullptr;
+    return &marks[static_cast<std::size_t>(c.y - low.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x - low.x)];
+  };
+  for (const CellIndex& c : hit_cells) {
+    std::uint8_t* m = mark(c);
+    if (*m) continue;  // several beams of this scan ended in the cell: one hit update
+    *m = 1;
     Update(c, grid_.hit_log_odds);
     const Tile* t = CachedTile(c);
     if (t->log_odds[static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x))] >= occupied_log_odds) Stamp(c);
   }
   for (const auto& [end, hit] : beams) {
     grid::TraverseRay(sensor, end, Eigen::Vector2d::Zero(), grid_.resolution, [&](const CellIndex& c) {
-      if (hit_cells.count(Key(c.x, c.y)) == 0) Update(c, grid_.miss_log_odds);
+      const std::uint8_t* m = mark(c);
+      if (m == nullptr || *m == 0) Update(c, grid_.miss_log_odds);
     });
     if (!hit) Update(WorldToCell(end), grid_.miss_log_odds);
   }
+  for (const CellIndex& c : hit_cells) *mark(c) = 0;
 }
 
 void TiledMap::CollectTiles(std::vector<const Tile*>* seen) const {

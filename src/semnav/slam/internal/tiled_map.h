@@ -49,6 +49,13 @@ class TiledMap {
   }
   // Field byte of a cell (0 where no tile exists).
   std::uint8_t Field(const CellIndex& c) const;
+  // Sum of table[Field(cell of pose * p)] over `points`: a particle's scan log-likelihood with the log
+  // of each field byte precomputed. The filter's hot loop (every candidate pose of every particle), so
+  // the rotation is computed once per pose and the tile looked up once per run of points that share
+  // it (consecutive beams mostly do): perf on aces had sincos, log and the tile hash at 36 % of the
+  // time when this went through Pose2 * p, std::log and Field() per point.
+  double SumOverField(const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
+                      const std::array<double, 256>& table) const;
 
   // Ray-casts a scan (seed 000 eq. 5; each cell once per scan, hits win) and stamps the field.
   void InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser, const grid::ScanInsertionOptions& options);
