@@ -139,13 +139,28 @@ std::vector<demo::CommandOutcome> CommandStage(const demo::RunContext& context, 
   return outcomes;
 }
 
-// Removes the staging folder unless it was moved into place.
+// Everything is built in a sibling folder of `out` (same file system, so the final rename is atomic);
+// the folder is removed unless its result was moved into place.
 struct StagingFolder {
-  fs::path path;
+  explicit StagingFolder(const fs::path& out)
+      : path(out.parent_path() / fmt::format(".{}.partial-{}", out.filename().string(), ::getpid())) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
   ~StagingFolder() {
     std::error_code ec;
     fs::remove_all(path, ec);
   }
+  // Renames the finished bundle to `out`: an earlier demo output there is replaced only now.
+  void MoveIntoPlace(const fs::path& bundle_dir, const fs::path& out, bool keep_dataset) const {
+    if (keep_dataset) fs::rename(path / "dataset", bundle_dir / "dataset");
+    if (fs::exists(out)) fs::remove_all(out);
+    fs::rename(bundle_dir, out);
+  }
+
+  fs::path path;
 };
 
 // The demo replaces only an earlier demo output (or an empty folder), never anything else.
@@ -180,10 +195,7 @@ int RunDemo(const DemoArgs& args) {
   const auto total_start = Clock::now();
   const fs::path out = fs::absolute(args.out);
   RefuseToReplaceOtherFiles(out);
-  // Everything is built in a sibling folder (same file system) and renamed into place at the end.
-  const StagingFolder staging{out.parent_path() / fmt::format(".{}.partial-{}", out.filename().string(), ::getpid())};
-  fs::remove_all(staging.path);
-  fs::create_directories(staging.path);
+  const StagingFolder staging(out);
   const fs::path bundle_dir = staging.path / "out";
   demo::RunContext context;
   demo::Timings timings;
@@ -233,9 +245,7 @@ int RunDemo(const DemoArgs& args) {
   spdlog::info("[6/6] writing the report");
   timings.total = SecondsSince(total_start);
   WriteReports(bundle_dir, args.seed, summary, slam, mapping, evaluation, outcomes, timings, world.robot.radius);
-  if (args.keep_dataset) fs::rename(staging.path / "dataset", bundle_dir / "dataset");
-  if (fs::exists(out)) fs::remove_all(out);
-  fs::rename(bundle_dir, out);
+  staging.MoveIntoPlace(bundle_dir, out, args.keep_dataset);
   fmt::print("{}", demo::FormatSummary(slam, evaluation, outcomes, timings, out, world.robot.radius));
   return demo::AllCommandsSucceeded(outcomes, world.robot.radius) ? kExitOk : kExitCheckFailed;
 }

@@ -49,7 +49,7 @@ bool EncodeRows(png_structp png, png_infop info, std::FILE* file, const cv::Mat&
   // colour rows and quantised depth directly. Measured on simulator frames against the Sub filter
   // with zlib's run-length strategy (benchmarks/sim_benchmark.cc): 20-30 % less CPU, and 16-bit
   // depth files a third smaller.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.fast_filter ? PNG_FILTER_NONE : PNG_ALL_FILTERS);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.adaptive_row_filters ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
   png_set_compression_level(png, options.compression_level);
   png_write_info(png, info);
   if (bit_depth == 16) png_set_swap(png);       // PNG is big-endian; cv::Mat holds native (little-endian) words

@@ -20,10 +20,10 @@ namespace semnav::io {
 struct PngOptions {
   // zlib level 0-9. 1 = fastest real compression; flat-shaded images still compress ~100x.
   int compression_level = 1;
-  // true: no row filter, so zlib sees the raw rows: fast and good for synthetic and quantised depth
-  // images. false: libpng's adaptive per-row filter choice (smaller files of photographs, several
+  // false: no row filter, so zlib sees the raw rows: fast and good for synthetic and quantised depth
+  // images. true: libpng's adaptive per-row filter choice (smaller files of photographs, several
   // times slower).
-  bool fast_filter = true;
+  bool adaptive_row_filters = false;
   Status Validate() const;
 };
 

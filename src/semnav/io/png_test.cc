@@ -31,7 +31,7 @@ TEST(Png, EverySupportedTypeRoundTripsExactlyThroughOpenCv) {
       const cv::Mat image = RandomImage(type, 37, 53, static_cast<unsigned>(type + fast));
       const std::filesystem::path path = dir.path() / ("img_" + std::to_string(type) + (fast ? "f" : "a") + ".png");
       PngOptions options;
-      options.fast_filter = fast;
+      options.adaptive_row_filters = !fast;
       ASSERT_TRUE(WritePng(path, image, options).ok()) << type;
       const cv::Mat back = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
       EXPECT_TRUE(SameImage(image, back)) << "type " << type << (fast ? " fast" : " adaptive");
