@@ -22,23 +22,22 @@
 // The simulator: since 2026-12-14 the built-in world's monocular camera is at 0.9 m (was 0.5 m, tilt
 // 15 deg as before) and each camera has its own detector random stream, so these figures are not
 // comparable with earlier ones (the RGB-D detections changed too, statistically alike).
-// Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_v2 --diagnose`):
-//   rgbd semnav      precision 96.0 % (worst seed 92.5 %), recall seen 94.9 % (741/781), world 89.3 %,
-//                    median error 0.056 m, p95 0.298 m;  rgbd naive 10.8 % / 98.1 % (seen)
-//   mono semnav      precision 94.0 % (worst 86.7 %), recall seen 75.8 % (408/538) = placeable,
-//                    median 0.100 m;  mono semnav/002 89.6 % / 28.8 % seen (37.2 % of its 417
-//                    placeable);  mono naive 13.7 % / 73.8 % seen (94.0 % of its 417 placeable)
-// Held-out (`--seeds 5 --first-seed 11 --work /tmp/omb_v2`): rgbd semnav 95.9 % / 94.6 % seen
-// (370/391); mono semnav 92.4 % / 75.5 % seen (206/273), median 0.112 m; mono naive 13.7 % / 94.3 %
+// Measured 2026-12-14, after the blurred-chain grant (SemnavFusionOptions::blurred_agreements_to_grant)
+// and semnav's bottom-border rule (FloorRayOptions::bottom_margin_px)
+// (`object_map_benchmark --seeds 10 --work /tmp/omb_v2 --diagnose`):
+//   rgbd semnav      precision 95.3 % (worst seed 91.5 %), recall seen 96.3 % (752/781), world 90.6 %,
+//                    median error 0.056 m, p95 0.296 m;  rgbd naive 10.8 % / 98.1 % (seen)
+//   mono semnav      precision 95.6 % (worst 90.9 %), recall seen 76.2 % (410/538), median 0.098 m;
+//                    mono semnav/002 90.5 % / 31.8 % seen;  mono naive 13.7 % / 73.8 % seen (94.0 %
+//                    of its 417 placeable)
+// Held-out (`--seeds 5 --first-seed 11 --work /tmp/omb_v2`): rgbd semnav 95.4 % / 96.2 % seen
+// (376/391); mono semnav 93.5 % / 73.6 % seen (201/273), median 0.113 m; mono naive 13.7 % / 94.3 %
 // placeable.
-// Against the targets (precision and recall >= 95 % on the "seen" denominator): RGB-D is at the
-// line (precision met, recall 94.6-94.9 %); monocular meets neither: about 1 in 6 seen objects has
-// 1-2 projected detections (2 Hz camera, many views only while turning: blurred frames count 0.4),
-// which K = 3 cannot confirm. Measured with the mono camera at 4 Hz (a --world copy): mono semnav
-// 89.6 % / 93.4 % (before the blur rules of 2026-12-14); the rate is left at 2 Hz.
-// Ablations (--set): blur_evidence_weight=0.6 trades RGB-D precision for recall (seeds 1-10 94.8 % /
-// 96.3 %, held-out 93.5 % / 95.4 %; mono 93.5 % / 80.3 %): RGB-D's precision / recall frontier
-// straddles 95 / 95 within the seed-to-seed noise.
+// Before (blurred views never granted a blurred creator, boxes on the bottom border plotted):
+// rgbd semnav 96.0 % / 94.9 %, held-out 95.9 % / 94.6 %; mono semnav 94.0 % / 75.8 %.
+// Monocular misses the recall target: about 1 in 6 seen objects has 1-2 projected detections (2 Hz
+// camera), which K = 3 cannot confirm. Measured with the mono camera at 4 Hz (a --world copy):
+// mono semnav 89.6 % / 93.4 % (before the blur rules of 2026-12-14); the rate is left at 2 Hz.
 // Projection + fusion with 20 detections: 0.14 ms per frame (rgbd, semnav), 0.35 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]
@@ -159,12 +158,7 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
     ++fp;
     const std::string cause = benchmark::FalsePositiveCause(mapped[i], e, truth.objects, labelled, 0.4);
     ++t.causes.false_positives[cause];
-    if (g_list) {
-      fmt::print(stderr, "  FP {} {} at ({:.2f}, {:.2f}, {:.2f}) size ({:.2f}, {:.2f}, {:.2f}), {} observations, "
-                 "confidence {:.2f}\n", cause, mapped[i].class_name, mapped[i].position.x(), mapped[i].position.y(),
-                 mapped[i].position.z(), mapped[i].size.x(), mapped[i].size.y(), mapped[i].size.z(),
-                 mapped[i].observations, mapped[i].confidence);
-    }
+    if (g_list) benchmark::ListFalsePositive(mapped[i], cause, labelled, truth.objects);
     ++t.causes.false_positives_by_class[mapped[i].class_name];
   }
   std::vector<char> seen(truth.objects.size(), 0), placeable(truth.objects.size(), 0);
@@ -177,17 +171,8 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
     const std::string cause =
         benchmark::FalseNegativeCause(static_cast<int>(j), mapped, e, truth.objects, options.match_distance);
     if (g_list) {
-      fmt::print(stderr, "  FN {} {} at ({:.2f}, {:.2f}, {:.2f}) size ({:.2f}, {:.2f}, {:.2f}): {} own-class detections, "
-                 "{} projected; nearest same-class mapped {:.2f} m\n", cause, truth.objects[j].class_name,
-                 truth.objects[j].position.x(), truth.objects[j].position.y(), truth.objects[j].position.z(),
-                 truth.objects[j].size.x(), truth.objects[j].size.y(), truth.objects[j].size.z(), coverage.seen[j],
-                 run.placeable[j], benchmark::NearestSameClass(truth.objects[j], mapped));
-      for (const auto& l : labelled) {
-        if (l.object_id != static_cast<int>(j) || l.observation.class_name != truth.objects[j].class_name) continue;
-        fmt::print(stderr, "      {} err {:.2f} sigma {:.2f}\n", l.source,
-                   (l.observation.position - truth.objects[j].position).head<2>().norm(),
-                   std::sqrt(l.observation.covariance.topLeftCorner<2, 2>().trace()));
-      }
+      benchmark::ListFalseNegative(static_cast<int>(j), cause, coverage.seen[j], run.placeable[j], mapped, labelled,
+                                   truth.objects);
     }
     ++t.causes.false_negatives[cause];
     ++t.causes.false_negatives_by_class[truth.objects[j].class_name + " " + cause];
@@ -259,7 +244,7 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
         const auto projected = run.builder->Project({l.detection}, view, rgbd ? &depth : nullptr);
         if (projected.empty()) continue;
         if (own_class) ++run.placeable[index];
-        run.labelled.push_back({projected.front(), l.sim_source, index});
+        run.labelled.push_back({projected.front(), l.sim_source, index, static_cast<int>(f), view.angular_speed});
       }
     }
     for (Run& run : runs) {

@@ -22,7 +22,8 @@ inline bool g_list = false;
 
 inline void ApplyRayOverrides(projection::FloorRayOptions& o) {
   const std::map<std::string, double*> keys = {
-      {"bottom_fraction", &o.bottom_fraction}, {"side_margin_px", &o.side_margin_px}, {"max_range", &o.max_range},
+      {"bottom_fraction", &o.bottom_fraction}, {"side_margin_px", &o.side_margin_px},
+      {"bottom_margin_px", &o.bottom_margin_px}, {"pixel_sigma_u", &o.pixel_sigma_u}, {"max_range", &o.max_range},
       {"pixel_sigma_v", &o.pixel_sigma_v},     {"relative_sigma_v", &o.relative_sigma_v},
       {"max_size_chi2", &o.size_check.max_chi2}};
   for (const auto& [key, value] : g_ray_overrides) {
@@ -44,6 +45,10 @@ inline void ApplyOverrides(objects::SemnavFusionOptions& o) {
   for (const auto& [key, value] : g_overrides) {
     if (key == "confirm_observations") {
       o.confirm_observations = static_cast<int>(value);
+      continue;
+    }
+    if (key == "blurred_agreements_to_grant") {
+      o.blurred_agreements_to_grant = static_cast<int>(value);
       continue;
     }
     if (key == "blur_agree_grants_creator") {

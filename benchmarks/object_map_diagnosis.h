@@ -20,7 +20,10 @@
 //   merged      a same-class mapped object within 1 m matched to another object (two became one);
 //   lost        nothing near: never confirmed, or removed by missed views.
 
+#include <fmt/format.h>
+
 #include <Eigen/Core>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,6 +38,8 @@ struct LabelledObservation {
   projection::ObjectObservation observation;
   std::string source;  // sim_source
   int object_id = -1;  // index into the ground-truth list, -1 for false positives
+  int frame = -1;      // index of its camera frame
+  double angular_speed = 0.0;  // rad/s, the frame's (from odometry)
 };
 
 struct ErrorCauses {
@@ -97,6 +102,39 @@ inline std::string FalseNegativeCause(int truth_index, const std::vector<objects
     }
   }
   return cause;
+}
+
+// --list: one false positive with the same-class observations within 0.4 m of it.
+inline void ListFalsePositive(const objects::MappedObject& m, const std::string& cause,
+                              const std::vector<LabelledObservation>& labelled,
+                              const std::vector<objects::MappedObject>& truth) {
+  fmt::print(stderr, "  FP {} {} at ({:.2f}, {:.2f}, {:.2f}) size ({:.2f}, {:.2f}, {:.2f}), {} observations, confidence {:.2f}\n",
+             cause, m.class_name, m.position.x(), m.position.y(), m.position.z(), m.size.x(), m.size.y(), m.size.z(),
+             m.observations, m.confidence);
+  for (const LabelledObservation& l : labelled) {
+    if (l.observation.class_name != m.class_name || (l.observation.position - m.position).head<2>().norm() > 0.4) continue;
+    fmt::print(stderr, "      frame {} turn {:.2f} rad/s {} object {} at ({:.2f}, {:.2f}) sigma {:.2f}\n", l.frame,
+               l.angular_speed, l.source, l.object_id >= 0 ? truth[l.object_id].class_name : "-",
+               l.observation.position.x(), l.observation.position.y(),
+               std::sqrt(l.observation.covariance.topLeftCorner<2, 2>().trace()));
+  }
+}
+
+// --list: one false negative with its own-class observations.
+inline void ListFalseNegative(int j, const std::string& cause, int detections, int projected,
+                              const std::vector<objects::MappedObject>& mapped,
+                              const std::vector<LabelledObservation>& labelled,
+                              const std::vector<objects::MappedObject>& truth) {
+  const objects::MappedObject& t = truth[j];
+  fmt::print(stderr, "  FN {} {} at ({:.2f}, {:.2f}, {:.2f}) size ({:.2f}, {:.2f}, {:.2f}): {} own-class detections, "
+             "{} projected; nearest same-class mapped {:.2f} m\n", cause, t.class_name, t.position.x(), t.position.y(),
+             t.position.z(), t.size.x(), t.size.y(), t.size.z(), detections, projected, NearestSameClass(t, mapped));
+  for (const LabelledObservation& l : labelled) {
+    if (l.object_id != j || l.observation.class_name != t.class_name) continue;
+    fmt::print(stderr, "      frame {} turn {:.2f} rad/s {} err {:.2f} sigma {:.2f}\n", l.frame, l.angular_speed, l.source,
+               (l.observation.position - t.position).head<2>().norm(),
+               std::sqrt(l.observation.covariance.topLeftCorner<2, 2>().trace()));
+  }
 }
 
 }  // namespace semnav::benchmark

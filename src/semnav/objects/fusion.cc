@@ -47,6 +47,7 @@ std::string SemnavFusionOptions::Validate() const {
   if (!(blur_evidence_weight >= 0.0 && blur_evidence_weight <= 1.0)) return "blur_evidence_weight: must be in [0, 1]";
   if (!(blur_agree_chi2 >= 0.0)) return "blur_agree_chi2: must be >= 0";
   if (confirm_observations < 1) return "confirm_observations: must be >= 1";
+  if (blurred_agreements_to_grant < 0) return "blurred_agreements_to_grant: must be >= 0";
   if (!(remove_confirmed_below < 0.0 && remove_tentative_below < log_odds_hit)) {
     return "remove_confirmed_below/remove_tentative_below: need confirmed < 0 and tentative < log_odds_hit";
   }

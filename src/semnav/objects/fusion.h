@@ -73,6 +73,12 @@ struct SemnavFusionOptions {
   // Agreement is symmetric: when an observation agrees with a hypothesis a blurred observation
   // created, the creating one was not misplaced either and counts as sharp from then on.
   bool blur_agree_grants_creator = true;
+  // ... granted by one agreeing sharp observation, or by this many agreeing blurred ones (0: blurred
+  // ones never grant). One blurred box landing on another is what seed 002's blur cluster can look
+  // like; blur boxes scatter by a fraction of the object's image size from frame to frame, so a
+  // chain of three blurred views on one spot (the creator and 2 agreeing) is the object, seen while
+  // the robot turns (a robot turning in place at a waypoint sees some objects only blurred).
+  int blurred_agreements_to_grant = 2;
   // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
   // centres closer than about half the smaller one's footprint, so hypotheses of different classes
   // closer than cross_class_merge_fraction x the smaller class's typical footprint length

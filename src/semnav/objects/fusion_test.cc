@@ -133,12 +133,14 @@ TEST(SemnavFusion, OccupiedGridCellOnTheLineOfSightMeansNotExpected) {
 }
 
 TEST(SemnavFusion, BlurredFramesAreWeakerEvidence) {
-  // Three detections of a cup in frames taken while turning fast confirm nothing (the first counts
-  // 0.4 of a sighting, the two that land on it count fully: 2.4 < K = 3); the same three in still
-  // frames confirm it; two more blurred ones do too.
+  // Three detections of a cup in frames taken while turning fast confirm nothing when blurred
+  // agreement never grants the creator (the first counts 0.4 of a sighting, the two that land on it
+  // count fully: 2.4 < K = 3); the same three in still frames confirm it; two more blurred ones do too.
   const Eigen::Vector3d p(2.5, 0.0, 0.0);
+  FusionOptions options;
+  options.semnav.blurred_agreements_to_grant = 0;
   for (const double speed : {0.0, 1.0}) {
-    auto fusion = Make("semnav");
+    auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
     projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
     view.angular_speed = speed;
     for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
@@ -163,6 +165,33 @@ TEST(SemnavFusion, SharpViewsThatAgreeWithABlurredCreatorGrantItsWithheldEvidenc
     for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
     EXPECT_EQ(fusion->Objects().size(), grant ? 1u : 0u) << "grant " << grant;
   }
+}
+
+TEST(SemnavFusion, AChainOfThreeAgreeingBlurredViewsIsConfirmedTwoAreNot) {
+  // Turning in place past a chair: blurred views only. The creator counts 0.4 and each agreeing view
+  // 1; the second agreeing blurred view grants the creator's withheld 0.6 (blurred_agreements_to_grant
+  // = 2): 0.4 + 1 + 1 + 0.6 = 3 = K. Two views (1.4), or a creator no later view agrees with, are not.
+  const Eigen::Vector3d p(2.5, 0.0, 0.45);
+  for (const int needed : {0, 2}) {
+    FusionOptions options;
+    options.semnav.blurred_agreements_to_grant = needed;
+    auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+    projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+    view.angular_speed = 0.5;
+    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("chair", p, 0.1)}, nullptr, nullptr});
+    EXPECT_TRUE(fusion->Objects().empty()) << "needed " << needed;
+    fusion->AddFrame({view, {Observe("chair", p + Eigen::Vector3d(0.03, 0.0, 0.0), 0.1)}, nullptr, nullptr});
+    EXPECT_EQ(fusion->Objects().size(), needed == 2 ? 1u : 0u) << "needed " << needed;
+  }
+  // Blurred boxes scattered around a spot (each outside the agreement distance of the estimate) stay
+  // weak: five of them are not an object.
+  auto fusion = Make("semnav");
+  projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+  view.angular_speed = 0.5;
+  for (const double dy : {0.0, 0.2, -0.2, 0.35, -0.35}) {
+    fusion->AddFrame({view, {Observe("chair", p + Eigen::Vector3d(0.0, dy, 0.0), 0.1)}, nullptr, nullptr});
+  }
+  EXPECT_TRUE(fusion->Objects().empty());
 }
 
 TEST(SemnavFusion, BlurredLabelsCountTheirFrameWeightInTheClassVote) {

@@ -34,10 +34,12 @@ void AlignVisibilityWithProjection(MapBuilderOptions& options) {
     v.use_floor_point = true;
     v.bottom_fraction = options.floor_ray.bottom_fraction;
     v.side_margin_px = options.floor_ray.side_margin_px;
+    v.reference_width_px = options.floor_ray.reference_width_px;
   } else {
     v.use_floor_point = false;
     v.bottom_fraction = 1.0;
     v.side_margin_px = 0.0;
+    v.reference_width_px = 0.0;
   }
 }
 

@@ -40,6 +40,7 @@ struct Hypothesis {
   // Evidence the creating observation did not count because its frame was blurred (1 - weight);
   // granted once a later observation agrees with it (SemnavFusionOptions::blur_agree_chi2).
   double withheld = 0.0;
+  int blurred_agreements = 0;  // blurred observations that agreed with it (towards the grant)
   std::vector<ExtentSample> extents;       // the first kMaxExtents box-cloud extents
   // Weighted sightings per detected class (after cross-class merges): a blurred frame's label counts
   // its evidence weight, so a cluster of blurred boxes of a similar class does not outvote the sharp
@@ -72,7 +73,7 @@ class SemnavFusion final : public FusionBackend {
     for (Hypothesis& h : hypotheses_) h.touched = false;
     std::vector<char> hit(hypotheses_.size(), 0);
     const std::size_t existing = hypotheses_.size();
-    for (const auto& [class_name, indices] : by_class) AssociateClass(frame, class_name, indices, weight, hit);
+    for (const auto& [class_name, indices] : by_class) AssociateClass(frame, class_name, indices, blurred, hit);
     // A miss counts by the view's detection quality (visibility.h): a small, cut or half-hidden view
     // of an object says less about its absence than a clear one.
     for (std::size_t h = 0; h < existing && weight > 0.0; ++h) {
@@ -111,10 +112,11 @@ class SemnavFusion final : public FusionBackend {
 
  private:
   // One global assignment of the frame's observations of one class to that class's hypotheses.
-  // `weight` scales the frame's existence evidence (motion blur, SemnavFusionOptions); a frame of
-  // weight 0 creates no hypothesis.
+  // A blurred frame's evidence counts blur_evidence_weight (SemnavFusionOptions); a frame of weight
+  // 0 creates no hypothesis.
   void AssociateClass(const FusionFrame& frame, const std::string& class_name, const std::vector<int>& indices,
-                      double weight, std::vector<char>& hit) {
+                      bool blurred, std::vector<char>& hit) {
+    const double weight = blurred ? options_.blur_evidence_weight : 1.0;
     std::vector<int> candidates;
     for (int h = 0; h < static_cast<int>(hit.size()); ++h) {
       if (hypotheses_[h].class_name == class_name) candidates.push_back(h);
@@ -138,9 +140,7 @@ class SemnavFusion final : public FusionBackend {
         // is (within agree_chi2) is not misplaced and counts as a sharp one.
         const bool agrees = cost(i, assignment[i]) < options_.blur_agree_chi2;
         Update(hypotheses_[h], z, agrees ? 1.0 : weight, weight);
-        // Only a sharp frame's observation vindicates a blurred creator: two blurred boxes agreeing
-        // is what seed 002's blur cluster looks like.
-        if (agrees && weight == 1.0 && options_.blur_agree_grants_creator) GrantWithheld(hypotheses_[h]);
+        if (agrees && options_.blur_agree_grants_creator) NoteAgreement(hypotheses_[h], blurred);
         hit[h] = 1;
       } else if (weight > 0.0) {
         Create(z, weight);
@@ -186,9 +186,16 @@ class SemnavFusion final : public FusionBackend {
   }
 
   // Agreement is symmetric: an observation landing where a blurred frame's observation created the
-  // hypothesis shows that one was not misplaced either, so it now counts as a sharp sighting.
-  void GrantWithheld(Hypothesis& h) const {
+  // hypothesis shows that one was not misplaced either, so it now counts as a sharp sighting. One
+  // sharp observation shows it; blurred ones need blurred_agreements_to_grant of them (two blurred
+  // boxes on one spot can be a blur cluster, SemnavFusionOptions).
+  void NoteAgreement(Hypothesis& h, bool blurred) const {
     if (h.withheld <= 0.0) return;
+    if (blurred) {
+      ++h.blurred_agreements;
+      const int needed = options_.blurred_agreements_to_grant;
+      if (needed == 0 || h.blurred_agreements < needed) return;
+    }
     h.sightings += h.withheld;
     h.log_odds = std::min(h.log_odds + h.withheld * options_.log_odds_hit, options_.log_odds_max);
     h.withheld = 0.0;

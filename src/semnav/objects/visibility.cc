@@ -12,6 +12,7 @@ std::string VisibilityOptions::Validate() const {
   }
   if (!(image_margin_px >= 0.0 && side_margin_px >= 0.0)) return "image_margin_px/side_margin_px: must be >= 0";
   if (!(bottom_fraction > 0.0 && bottom_fraction <= 1.0)) return "bottom_fraction: must be in (0, 1]";
+  if (!(reference_width_px >= 0.0)) return "reference_width_px: must be >= 0";
   if (!(occlusion_tolerance > 0.0)) return "occlusion_tolerance: must be > 0";
   if (!(min_visible_fraction >= 0.0 && full_visible_fraction > min_visible_fraction && full_visible_fraction <= 1.0)) {
     return "min_visible_fraction/full_visible_fraction: need 0 <= min < full <= 1";
@@ -101,9 +102,11 @@ double ExpectedDetectionQuality(const Eigen::Vector3d& object_position, const Ei
   const double range = (object_position - T_world_camera.translation()).head<2>().norm();
   if (range < options.min_range || range > options.max_range) return 0.0;
   const auto pixel = view.camera.Project(T_camera_world * reference);
-  if (!pixel || !view.camera.IsInImage(*pixel, options.image_margin_px)) return 0.0;
+  const double scale = options.reference_width_px > 0.0 ? view.camera.width() / options.reference_width_px : 1.0;
+  if (!pixel || !view.camera.IsInImage(*pixel, scale * options.image_margin_px)) return 0.0;
   if (pixel->y() < (1.0 - options.bottom_fraction) * view.camera.height()) return 0.0;
-  if (pixel->x() < options.side_margin_px || pixel->x() > view.camera.width() - options.side_margin_px) return 0.0;
+  const double side = scale * options.side_margin_px;
+  if (pixel->x() < side || pixel->x() > view.camera.width() - side) return 0.0;
   const double z = (T_camera_world * object_position).z();
   if (!(z > 0.0)) return 0.0;
   // Apparent size: the larger of the object's height and its mean footprint side (a laptop or a

@@ -38,6 +38,10 @@ struct VisibilityOptions {
   double bottom_fraction = 1.0;
   double side_margin_px = 0.0;
   bool use_floor_point = false;
+  // > 0: image_margin_px and side_margin_px are for an image this wide and scale with the camera's
+  // width (the monocular projector's convention, projection::FloorRayOptions::reference_width_px);
+  // 0: absolute pixels.
+  double reference_width_px = 0.0;
   // Depth occlusion: a silhouette sample whose measured depth is more than this (plus half the
   // object's length: its own front surface) nearer than the centre plane is hidden. Samples without
   // depth (holes) say nothing; a view with no sample measured is not expected (cannot tell).

@@ -8,7 +8,8 @@ namespace semnav::projection {
 
 std::string FloorRayOptions::Validate() const {
   if (!(bottom_fraction > 0.0 && bottom_fraction <= 1.0)) return "bottom_fraction: must be in (0, 1]";
-  if (!(side_margin_px >= 0.0)) return "side_margin_px: must be >= 0";
+  if (!(side_margin_px >= 0.0 && bottom_margin_px >= 0.0)) return "side_margin_px/bottom_margin_px: must be >= 0";
+  if (!(reference_width_px >= 0.0)) return "reference_width_px: must be >= 0";
   if (!(min_ray_down > 0.0 && min_ray_down < 1.0)) return "min_ray_down: must be in (0, 1)";
   if (!(max_range > 0.0)) return "max_range: must be > 0";
   if (!(pixel_sigma_u >= 0.0 && pixel_sigma_v >= 0.0 && relative_sigma_v >= 0.0 && height_sigma >= 0.0 &&
@@ -24,6 +25,7 @@ void ApplyPlottingRules(PlottingRules rules, FloorRayOptions& options) {
   const bool semnav = rules == PlottingRules::kSemnav;
   options.bottom_fraction = semnav ? 1.0 : seed002.bottom_fraction;
   options.side_margin_px = semnav ? 20.0 : seed002.side_margin_px;
+  options.bottom_margin_px = semnav ? 4.0 : seed002.bottom_margin_px;
   options.max_range = semnav ? 6.0 : seed002.max_range;
   options.relative_sigma_v = semnav ? 0.05 : seed002.relative_sigma_v;
   options.size_check.enabled = semnav;
@@ -34,9 +36,16 @@ FloorRayProjector::FloorRayProjector(const FloorRayOptions& options) : options_(
   SEMNAV_CHECK(problem.empty(), "FloorRayOptions: " + problem);
 }
 
+double FloorRayProjector::PixelScale(int width) const {
+  return options_.reference_width_px > 0.0 ? width / options_.reference_width_px : 1.0;
+}
+
 bool FloorRayProjector::PassesPlottingRules(const Eigen::Vector2d& pixel, int width, int height) const {
+  const double scale = PixelScale(width);
   if (pixel.y() < (1.0 - options_.bottom_fraction) * height) return false;
-  return pixel.x() >= options_.side_margin_px && pixel.x() <= width - options_.side_margin_px;
+  if (options_.bottom_margin_px > 0.0 && pixel.y() > height - scale * options_.bottom_margin_px) return false;
+  const double margin = scale * options_.side_margin_px;
+  return pixel.x() >= margin && pixel.x() <= width - margin;
 }
 
 std::optional<Eigen::Vector3d> FloorRayProjector::IntersectFloor(const Eigen::Vector2d& pixel,
@@ -83,8 +92,10 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
                                    point->y() - T_world_camera.translation().y(), 0.0);
   const double height = T_world_camera.translation().z() - options_.floor_z;
   J.col(2) = height > 0.0 ? Eigen::Vector3d(horizontal / height) : Eigen::Vector3d::Zero();
-  const double sigma_v = options_.pixel_sigma_v + options_.relative_sigma_v * detection.bbox.size_y;
-  const Eigen::Vector3d variances(options_.pixel_sigma_u * options_.pixel_sigma_u, sigma_v * sigma_v,
+  const double scale = PixelScale(view.camera.width());
+  const double sigma_u = scale * options_.pixel_sigma_u;
+  const double sigma_v = scale * options_.pixel_sigma_v + options_.relative_sigma_v * detection.bbox.size_y;
+  const Eigen::Vector3d variances(sigma_u * sigma_u, sigma_v * sigma_v,
                                   options_.height_sigma * options_.height_sigma);
   ObjectObservation observation;
   observation.class_name = detection.class_name;

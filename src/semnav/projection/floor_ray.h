@@ -27,6 +27,14 @@ struct FloorRayOptions {
   double bottom_fraction = 1.0 / 3.0;
   // Seed 002 plotting rule 1: u at least this many pixels from the left and right edges; 0 disables.
   double side_margin_px = 80.0;
+  // A box whose bottom edge is within this many pixels of the image's bottom border is cut by it: the
+  // floor contact is below the image and the bottom-centre pixel is not on it (a near object, or a
+  // blurred box running off the image; turning in place, such boxes all land on the floor band at
+  // the image's bottom row and agree with each other). 0 disables (seed 002 plots them).
+  double bottom_margin_px = 0.0;
+  // Every *_px option is for an image this wide (seed 002 works on 640 px images) and scales with
+  // the camera's width: 80 px is 40 px on a 320 px image. 0: the pixel options are absolute.
+  double reference_width_px = 640.0;
   // A ray whose map-frame z component (unit ray) is above -min_ray_down is (near) parallel to the
   // floor, or points up: rejected (eq. 6 would divide by ~0).
   double min_ray_down = 0.02;
@@ -71,8 +79,11 @@ class FloorRayProjector {
   // parallel to the floor.
   std::optional<Eigen::Vector3d> IntersectFloor(const Eigen::Vector2d& pixel, const PinholeCamera& camera,
                                                 const Pose3& T_world_camera) const;
-  // Seed 002 plotting rule 1 for a bottom-centre pixel in an image of the given size.
+  // Seed 002 plotting rule 1 (and bottom_margin_px) for a bottom-centre pixel in an image of the
+  // given size.
   bool PassesPlottingRules(const Eigen::Vector2d& pixel, int width, int height) const;
+  // Camera width / reference_width_px: what the *_px options are multiplied by (1 when absolute).
+  double PixelScale(int width) const;
 
  private:
   FloorRayOptions options_;

@@ -210,6 +210,26 @@ TEST(FloorRay, RejectsRaysAboveTheHorizonAndAppliesThePlottingRules) {
   EXPECT_FALSE(rules.Project(Box(320, 250, 40, 40), level).has_value());  // bottom at v = 270 < 320
 }
 
+TEST(FloorRay, PixelRulesScaleWithTheImageWidthAndBoxesCutByTheBottomBorderAreRejected) {
+  FloorRayOptions options;
+  options.bottom_margin_px = 4.0;
+  const FloorRayProjector rules{options};
+  // 80 px at 640 is 40 px at 320 (seed 002's 640 px images); the bottom margin 4 px -> 2 px.
+  EXPECT_TRUE(rules.PassesPlottingRules({45, 200}, 320, 240));
+  EXPECT_FALSE(rules.PassesPlottingRules({35, 200}, 320, 240));
+  EXPECT_TRUE(rules.PassesPlottingRules({160, 237.5}, 320, 240));
+  EXPECT_FALSE(rules.PassesPlottingRules({160, 238.5}, 320, 240));
+  EXPECT_FALSE(rules.PassesPlottingRules({320, 477}, 640, 480));
+  EXPECT_TRUE(rules.PassesPlottingRules({320, 475}, 640, 480));
+  // Absolute pixels when the reference width is 0.
+  options.reference_width_px = 0.0;
+  EXPECT_FALSE(FloorRayProjector{options}.PassesPlottingRules({45, 200}, 320, 240));
+  // A box whose bottom edge is the image's bottom row: its floor contact is below the image.
+  const CameraView tilted = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.9}, 0.26));
+  EXPECT_FALSE(rules.Project(Box(320, 440, 60, 80), tilted).has_value());  // bottom at v = 480
+  EXPECT_TRUE(FloorRayProjector{FloorRayOptions{}}.Project(Box(320, 440, 60, 80), tilted).has_value());
+}
+
 TEST(FloorRay, SemnavRulesWidenTheBandAndRejectBoxesOfAnImplausibleSizeAtTheFloorDistance) {
   // Level camera 0.5 m up (fx = fy = 525): a bottom edge at v = 239.5 + 87.5 meets the floor at
   // d = 0.5 * 525 / 87.5 = 3 m, where a chair (0.5 x 0.5 x 0.9 m) spans 87.5 x 157.5 px.
