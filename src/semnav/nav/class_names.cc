@@ -31,6 +31,14 @@ const std::map<std::string, std::string, std::less<>>& Synonyms() {
   return synonyms;
 }
 
+// COCO names whose plural is not name + "s" / "es" (or that are plural already).
+const std::map<std::string, std::string, std::less<>>& IrregularPlurals() {
+  static const std::map<std::string, std::string, std::less<>> plurals = {
+      {"person", "people"}, {"mouse", "mice"}, {"knife", "knives"}, {"sheep", "sheep"}, {"skis", "skis"},
+      {"scissors", "scissors"}};
+  return plurals;
+}
+
 bool IsCoco(std::string_view name) {
   for (const std::string& c : CocoClassNames()) {
     if (c == name) return true;
@@ -55,6 +63,9 @@ const std::vector<std::string>& CocoClassNames() {
 std::optional<std::string> CanonicalClassName(std::string_view phrase) {
   if (phrase.empty()) return std::nullopt;
   if (auto name = Lookup(phrase)) return name;
+  for (const auto& [singular, plural] : IrregularPlurals()) {
+    if (phrase == plural) return singular;
+  }
   // Plurals: "chairs", "couches", "tvs"; only the last word is inflected ("dining tables").
   for (std::string_view suffix : {"es", "s"}) {
     if (phrase.size() > suffix.size() + 1 && phrase.ends_with(suffix)) {
@@ -62,6 +73,16 @@ std::optional<std::string> CanonicalClassName(std::string_view phrase) {
     }
   }
   return std::nullopt;
+}
+
+std::string PluralOf(std::string_view class_name) {
+  const auto& irregular = IrregularPlurals();
+  if (const auto it = irregular.find(class_name); it != irregular.end()) return it->second;
+  std::string plural(class_name);
+  const bool sibilant = plural.ends_with("s") || plural.ends_with("x") || plural.ends_with("ch") ||
+                        plural.ends_with("sh");
+  plural += sibilant ? "es" : "s";
+  return plural;
 }
 
 std::string NormalizeText(std::string_view text) {

@@ -18,6 +18,10 @@ const std::vector<std::string>& CocoClassNames();
 // ("chairs", "cups", "tvs"). nullopt when the phrase names no class.
 std::optional<std::string> CanonicalClassName(std::string_view phrase);
 
+// The English plural of a class name for messages: "chairs", "couches", "wine glasses", "knives",
+// "people"; names that are already plural or invariable ("skis", "scissors", "sheep") unchanged.
+std::string PluralOf(std::string_view class_name);
+
 // Lower case, every run of characters other than letters and digits replaced by one space, trimmed.
 std::string NormalizeText(std::string_view text);
 

@@ -31,6 +31,20 @@ TEST(ClassNames, SynonymsMapToCoco) {
   for (const std::string& name : CocoClassNames()) EXPECT_EQ(CanonicalClassName(name), name);
 }
 
+TEST(ClassNames, PluralsReadAsEnglishAndParseBack) {
+  EXPECT_EQ(PluralOf("chair"), "chairs");
+  EXPECT_EQ(PluralOf("couch"), "couches");
+  EXPECT_EQ(PluralOf("bus"), "buses");
+  EXPECT_EQ(PluralOf("wine glass"), "wine glasses");
+  EXPECT_EQ(PluralOf("bench"), "benches");
+  EXPECT_EQ(PluralOf("dining table"), "dining tables");
+  EXPECT_EQ(PluralOf("person"), "people");
+  EXPECT_EQ(PluralOf("knife"), "knives");
+  EXPECT_EQ(PluralOf("scissors"), "scissors");
+  // Every regular plural a message prints is understood again in a command.
+  for (const std::string& name : CocoClassNames()) EXPECT_EQ(CanonicalClassName(PluralOf(name)), name) << PluralOf(name);
+}
+
 TEST(CommandParser, ObjectCommands) {
   for (const char* text : {"find a bottle", "Find a bottle!", "please go to the bottle", "bring me a bottle"}) {
     const ParsedCommand c = Parse(text);

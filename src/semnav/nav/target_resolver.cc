@@ -7,6 +7,8 @@
 #include <limits>
 #include <map>
 
+#include "semnav/nav/class_names.h"
+
 namespace semnav::nav {
 namespace {
 
@@ -136,14 +138,14 @@ Result<ResolvedTarget> ResolveObject(const ParsedCommand& command, const Semanti
   ResolvedTarget target{false, best->id, best->class_name, "", best->position, goal.goal, goal.cost, ""};
   std::string why;
   if (all == 1) why = fmt::format("the only {} in the map", best->class_name);
-  else if (candidates.size() == 1) why = fmt::format("the only one of {} {}s{}", all, best->class_name, narrowed);
+  else if (candidates.size() == 1) why = fmt::format("the only one of {} {}{}", all, PluralOf(best->class_name), narrowed);
   else {
     std::vector<std::string> others;
     for (std::size_t i = 1; i < reached.size(); ++i) {
       others.push_back(fmt::format("{} {:.1f} m", reached[i].first->id, reached[i].second.cost));
     }
     for (const std::string& f : failures) others.push_back(f);
-    why = fmt::format("the nearest by path of {} {}s{} ({:.1f} m; others: {})", candidates.size(), best->class_name,
+    why = fmt::format("the nearest by path of {} {}{} ({:.1f} m; others: {})", candidates.size(), PluralOf(best->class_name),
                       narrowed, goal.cost, fmt::join(others, ", "));
   }
   target.reason = fmt::format("{}: {}; goal {:.2f} m from it ({})", Label(*best), why, goal.goal.distance_to_object,
