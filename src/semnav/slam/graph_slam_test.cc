@@ -77,7 +77,9 @@ void ExpectBeatsOdometry(SlamMode mode, double max_error) {
 
 TEST(GraphSlam, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kGraph, 0.05); }
 
-TEST(Rbpf, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kRbpf, 0.15); }
+// Measured on the 2500-scan segment: graph 0.018 m, rbpf 0.033 m (0.045 m before its proposal
+// used the untempered covariance and motion draws, rbpf.h).
+TEST(Rbpf, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kRbpf, 0.05); }
 
 TEST(SlamRunner, ALogWithoutScansIsAClearError) {
   try {

@@ -171,7 +171,12 @@ void Rbpf::Impl::UpdateParticle(Particle& p, const Pose2& odom_from, const Pose2
     d(2) = WrapAngle(d(2));
     sigma += w * d * d.transpose();
   }
-  sigma /= eta;
+  // The samples' weights use the tempered likelihood (likelihood_gain g), and a Gaussian likelihood
+  // raised to 1/g is g times as wide: the proposal of eq. 15-16 is the untempered posterior, so its
+  // covariance is the fitted one divided by g (motion term aside). Drawing from the tempered one put
+  // sqrt(g) ~ 3x too much noise into every particle's pose and map (aces: a broken loop on 3 of 4
+  // seeds); the tempering stays in the importance weights, where it belongs.
+  sigma /= eta * options.likelihood_gain;
   sigma.diagonal() += Eigen::Vector3d(1e-8, 1e-8, 1e-10);
   const Eigen::Matrix3d L = sigma.llt().matrixL();
   std::normal_distribution<double> normal(0.0, 1.0);

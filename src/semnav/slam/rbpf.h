@@ -52,9 +52,13 @@ struct RbpfOptions {
   double proposal_linear_delta = 0.02;   // m
   double proposal_angular_delta = 0.01;  // rad
   // Start each particle's scan match from a motion-model sample (GMapping's drawFromMotion) instead
-  // of the noise-free prediction x'_t of the paper (§IV). Off: on intel, aces and mit-csail it was
-  // seed-sensitive (intel 0.054 m with seed 42, 0.159 m with seed 7) and broke the aces loop.
-  bool sample_motion_before_matching = false;
+  // of the noise-free prediction x'_t of the paper (§IV): particles that share a pose after
+  // resampling then reach different modes where the likelihood is ambiguous, the diversity a loop
+  // closure needs. Together with the untempered proposal covariance (rbpf.cc), mean over seeds 1, 2
+  // and 42, before (off, tempered covariance) -> after: intel 0.085 -> 0.041 m, mit-csail 0.054 ->
+  // 0.048 m, aces 0.218 -> 0.099 m (aces seeds 1-8: 0.047-0.059 m; seed 42 still breaks the loop,
+  // 0.201 m). GMapping on this machine: 0.070 / 0.048 / 0.059 m.
+  bool sample_motion_before_matching = true;
   std::uint64_t seed = 42;
   grid::OccupancyGridOptions map;
   grid::ScanInsertionOptions insertion;
