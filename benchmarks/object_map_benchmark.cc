@@ -20,24 +20,25 @@
 // The "placeable" set is per run (it depends on the plotting rules).
 //
 // The simulator: since 2026-12-14 the built-in world's monocular camera is at 0.9 m (was 0.5 m, tilt
-// 15 deg as before) and each camera has its own detector random stream, so these figures are not
-// comparable with earlier ones (the RGB-D detections changed too, statistically alike).
-// Measured 2026-12-14, after the blurred-chain grant (SemnavFusionOptions::blurred_agreements_to_grant)
-// and semnav's bottom-border rule (FloorRayOptions::bottom_margin_px)
-// (`object_map_benchmark --seeds 10 --work /tmp/omb_v2 --diagnose`):
+// 15 deg as before), 320x240 at 4 Hz (was 640x480 at 2 Hz, same field of view), and each camera has
+// its own detector random stream, so these figures are not comparable with earlier ones.
+// Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_v3 --diagnose`):
 //   rgbd semnav      precision 95.3 % (worst seed 91.5 %), recall seen 96.3 % (752/781), world 90.6 %,
 //                    median error 0.056 m, p95 0.296 m;  rgbd naive 10.8 % / 98.1 % (seen)
-//   mono semnav      precision 95.6 % (worst 90.9 %), recall seen 76.2 % (410/538), median 0.098 m;
-//                    mono semnav/002 90.5 % / 31.8 % seen;  mono naive 13.7 % / 73.8 % seen (94.0 %
-//                    of its 417 placeable)
-// Held-out (`--seeds 5 --first-seed 11 --work /tmp/omb_v2`): rgbd semnav 95.4 % / 96.2 % seen
-// (376/391); mono semnav 93.5 % / 73.6 % seen (201/273), median 0.113 m; mono naive 13.7 % / 94.3 %
+//   mono semnav      precision 94.4 % (worst 88.9 %), recall seen 92.7 % (505/545), world 88.6 %,
+//                    median 0.101 m, p95 0.353 m;  mono semnav/002 84.9 % / 54.5 % seen;  mono naive
+//                    8.4 % / 78.9 % seen (96.4 % of its 442 placeable)
+// Held-out (`--seeds 5 --first-seed 11 --work /tmp/omb_v3`): rgbd semnav 95.4 % / 96.2 % seen
+// (376/391); mono semnav 93.0 % / 92.3 % seen (253/274), median 0.105 m; mono naive 8.6 % / 96.4 %
 // placeable.
-// Before (blurred views never granted a blurred creator, boxes on the bottom border plotted):
-// rgbd semnav 96.0 % / 94.9 %, held-out 95.9 % / 94.6 %; mono semnav 94.0 % / 75.8 %.
-// Monocular misses the recall target: about 1 in 6 seen objects has 1-2 projected detections (2 Hz
-// camera), which K = 3 cannot confirm. Measured with the mono camera at 4 Hz (a --world copy):
-// mono semnav 89.6 % / 93.4 % (before the blur rules of 2026-12-14); the rate is left at 2 Hz.
+// What moved them (seeds 1-10): a chain of three agreeing blurred views confirms
+// (blurred_agreements_to_grant; rgbd 96.0 / 94.9 % -> 95.3 / 96.3 %); semnav's rules drop boxes cut
+// by the image's bottom border (bottom_margin_px; at 2 Hz mono 93.6 / 79.0 % -> 95.6 / 76.2 %); the
+// 4 Hz camera (89.6 / 93.2 %); gross-error views of well-seen objects absorbed (absorb_gross_errors:
+// 89.6 / 93.2 % -> 94.4 / 92.7 %; at 2 Hz 96.2 / 76.0 %). Monocular misses the targets: most
+// remaining false positives are blur clusters of 3-5 blurred boxes near a real object, most misses
+// objects seen only blurred (the agreement rule needs a chain at chi^2 < 2.41).
+// Ablation: blur_agree_chi2=4.61 mono 92.0 % / 95.4 % (the same frontier, precision traded).
 // Projection + fusion with 20 detections: 0.14 ms per frame (rgbd, semnav), 0.35 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]

@@ -23,7 +23,8 @@ inline bool g_list = false;
 inline void ApplyRayOverrides(projection::FloorRayOptions& o) {
   const std::map<std::string, double*> keys = {
       {"bottom_fraction", &o.bottom_fraction}, {"side_margin_px", &o.side_margin_px},
-      {"bottom_margin_px", &o.bottom_margin_px}, {"pixel_sigma_u", &o.pixel_sigma_u}, {"max_range", &o.max_range},
+      {"bottom_margin_px", &o.bottom_margin_px}, {"pixel_sigma_u", &o.pixel_sigma_u},
+      {"contact_error_fraction_v", &o.contact_error_fraction_v}, {"max_range", &o.max_range},
       {"pixel_sigma_v", &o.pixel_sigma_v},     {"relative_sigma_v", &o.relative_sigma_v},
       {"max_size_chi2", &o.size_check.max_chi2}};
   for (const auto& [key, value] : g_ray_overrides) {
@@ -49,6 +50,10 @@ inline void ApplyOverrides(objects::SemnavFusionOptions& o) {
     }
     if (key == "blurred_agreements_to_grant") {
       o.blurred_agreements_to_grant = static_cast<int>(value);
+      continue;
+    }
+    if (key == "absorb_gross_errors") {
+      o.absorb_gross_errors = value != 0.0;
       continue;
     }
     if (key == "blur_agree_grants_creator") {

@@ -7,7 +7,9 @@
 // the shared 2-core VM (RelWithDebInfo -O2 -g1, two helpers building and testing beside it, load
 // 3.5-4.3): with images 14.3 and 15.7 CPU s, without images 4.6-4.9 CPU s. Per 320x240 RGB-D frame
 // (best of five batches): render 0.72 ms, depth noise 0.36, depth PNG 1.5, colour PNG 0.5; per
-// 640x480 monocular frame: render 2.3 ms, colour PNG 1.5-1.8. History: 31.3 s (cv::imwrite), 17.9-24.8 s
+// 640x480 monocular frame: render 2.3 ms, colour PNG 1.5-1.8. The monocular camera is 320x240 at
+// 4 Hz since 2026-12-14 (was 640x480 at 2 Hz): with images 15.5 CPU s (render 0.74-0.99 ms, colour PNG
+// 0.5-0.7 ms per 320x240 frame). History: 31.3 s (cv::imwrite), 17.9-24.8 s
 // (libpng with a fixed Sub filter and zlib's RLE, frustum culling), then the quantised depth with no
 // row filter, hoisted divisions in the render and an inline per-pixel generator for the depth noise.
 

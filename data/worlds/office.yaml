@@ -169,8 +169,10 @@ sensors:
   rgbd: {mount: {xyz: [0.1, 0.0, 0.9], tilt_deg: 10}, width: 320, height: 240, fx: 262.5, fy: 262.5, cx: 159.5, cy: 119.5, rate: 3, min_depth: 0.3, max_depth: 6.0}
   # The monocular camera sits on the mast beside the RGB-D one (0.9 m; it was 0.5 m until 2026-12-14):
   # a ground-plane projection's depth error grows ~ d^2 / (f h), and seed 002's bottom-third rule
-  # sees a 1.05-2.0 m floor band from here instead of 0.58-1.12 m.
-  mono: {mount: {xyz: [0.12, 0.0, 0.9], tilt_deg: 15}, width: 640, height: 480, fx: 500, fy: 500, cx: 319.5, cy: 239.5, rate: 2}
+  # sees a 1.05-2.0 m floor band from here instead of 0.58-1.12 m. 320x240 at 4 Hz (640x480 at 2 Hz
+  # until 2026-12-14; same field of view): at 2 Hz one seen object in six had only 1-2 detections,
+  # mostly while the robot turned at a waypoint, and the four times cheaper frames keep the route's cost.
+  mono: {mount: {xyz: [0.12, 0.0, 0.9], tilt_deg: 15}, width: 320, height: 240, fx: 250, fy: 250, cx: 159.5, cy: 119.5, rate: 4}
 # The default route: along the corridor ring, into every room to its middle and out again, and once
 # more along the south corridor to close the loop.
 route:

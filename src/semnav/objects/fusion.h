@@ -86,6 +86,11 @@ struct SemnavFusionOptions {
   // are one object; the merged one takes the class with the most sightings.
   double cross_class_merge_fraction = 0.5;  // 0 disables
   double cross_class_merge_chi2 = 11.34;
+  // Gross errors (projection::ObjectObservation::gross_covariance, the floor ray's box bottom off the
+  // floor contact): an observation that gates with no hypothesis, but with one of its class that has
+  // at least confirm_observations sightings under its gross-error covariance (gate_chi2), is such a
+  // view of that object: it counts as a hit (no miss) and neither moves it nor starts a new one.
+  bool absorb_gross_errors = true;
   // Minimum planar sigma of a hypothesis (numerical floor).
   double min_sigma = 0.01;  // m
   VisibilityOptions visibility;

@@ -142,10 +142,30 @@ class SemnavFusion final : public FusionBackend {
         Update(hypotheses_[h], z, agrees ? 1.0 : weight, weight);
         if (agrees && options_.blur_agree_grants_creator) NoteAgreement(hypotheses_[h], blurred);
         hit[h] = 1;
+      } else if (const int owner = GrossErrorOwner(z, candidates); owner >= 0) {
+        hit[owner] = 1;
       } else if (weight > 0.0) {
         Create(z, weight);
       }
     }
+  }
+
+  // The well-supported hypothesis (of `candidates`) whose gross-error view `z` can be, the nearest
+  // under z's gross-error covariance; -1 when none (SemnavFusionOptions::absorb_gross_errors).
+  int GrossErrorOwner(const projection::ObjectObservation& z, const std::vector<int>& candidates) const {
+    if (!options_.absorb_gross_errors || z.gross_covariance.isZero()) return -1;
+    int best = -1;
+    double best_d2 = options_.gate_chi2;
+    for (const int h : candidates) {
+      const Hypothesis& x = hypotheses_[h];
+      if (x.sightings < options_.confirm_observations - 1e-9) continue;
+      const double d2 = PlanarMahalanobis2(z.position, x.mean, x.covariance + z.gross_covariance);
+      if (d2 < best_d2) {
+        best = h;
+        best_d2 = d2;
+      }
+    }
+    return best;
   }
 
   // `weight`: the observation's existence evidence (1 for a sharp frame or an agreeing blurred one);

@@ -13,8 +13,8 @@ std::string FloorRayOptions::Validate() const {
   if (!(min_ray_down > 0.0 && min_ray_down < 1.0)) return "min_ray_down: must be in (0, 1)";
   if (!(max_range > 0.0)) return "max_range: must be > 0";
   if (!(pixel_sigma_u >= 0.0 && pixel_sigma_v >= 0.0 && relative_sigma_v >= 0.0 && height_sigma >= 0.0 &&
-        model_sigma >= 0.0)) {
-    return "pixel_sigma_u/pixel_sigma_v/relative_sigma_v/height_sigma/model_sigma: must be >= 0";
+        model_sigma >= 0.0 && contact_error_fraction_v >= 0.0)) {
+    return "pixel_sigma_u/pixel_sigma_v/relative_sigma_v/height_sigma/model_sigma/contact_error_fraction_v: must be >= 0";
   }
   if (!std::isfinite(floor_z)) return "floor_z: must be finite";
   return {};
@@ -28,6 +28,7 @@ void ApplyPlottingRules(PlottingRules rules, FloorRayOptions& options) {
   options.bottom_margin_px = semnav ? 4.0 : seed002.bottom_margin_px;
   options.max_range = semnav ? 6.0 : seed002.max_range;
   options.relative_sigma_v = semnav ? 0.05 : seed002.relative_sigma_v;
+  options.contact_error_fraction_v = semnav ? 0.3 : seed002.contact_error_fraction_v;
   options.size_check.enabled = semnav;
 }
 
@@ -104,6 +105,10 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
   observation.position = *point;
   observation.covariance = J * variances.asDiagonal() * J.transpose() +
                            options_.model_sigma * options_.model_sigma * Eigen::Matrix3d::Identity();
+  if (options_.contact_error_fraction_v > 0.0) {
+    const double sigma_gross = options_.contact_error_fraction_v * detection.bbox.size_y;
+    observation.gross_covariance = observation.covariance + sigma_gross * sigma_gross * J.col(1) * J.col(1).transpose();
+  }
   if (options_.centre_shift.enabled) {
     const double lateral_width = detection.bbox.size_x * range / view.camera.intrinsics().fx;
     ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift);

@@ -47,6 +47,10 @@ struct FloorRayOptions {
   // Plus this fraction of the box height, vertically: detector box edges err in proportion to the
   // box (a 5 % edge error is 2 px on a 40 px box and 10 px on a 200 px one). 0 = seed 002's fixed noise.
   double relative_sigma_v = 0.0;
+  // The gross-error mode (ObjectObservation::gross_covariance): the bottom edge off the floor contact
+  // by up to this fraction of the box height (a box cut short by an occluder or the object's own
+  // shadow, seed 002 section 3.3's second cluster), as a vertical pixel sigma. 0: no gross mode.
+  double contact_error_fraction_v = 0.0;
   double height_sigma = 0.01;  // m
   double model_sigma = 0.05;   // m, isotropic: the contact point is not the object's centre
   double floor_z = 0.0;        // m, the floor plane in the map frame (seed 002: 0)

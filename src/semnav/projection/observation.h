@@ -42,6 +42,11 @@ struct ObjectObservation {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   double yaw = 0.0;
   bool has_extent = false;
+  // Covariance of the projector's gross-error mode, zero when it has none: the floor ray's box bottom
+  // off the floor contact (seed 002's second false-positive cluster) moves the point far along the
+  // ray, far outside `covariance`. Fusion uses it to recognise such a view of an object it already
+  // knows well instead of starting a second object there.
+  Eigen::Matrix3d gross_covariance = Eigen::Matrix3d::Zero();
 };
 
 // Seed 000 eq. 10: the grid cell of an observation (floor, see core/grid_index.h).

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "semnav/core/angle.h"
 #include "semnav/core/frames.h"
 #include "semnav/projection/box_cloud.h"
 #include "semnav/projection/class_priors.h"
@@ -258,6 +259,39 @@ TEST(FloorRay, SemnavRulesWidenTheBandAndRejectBoxesOfAnImplausibleSizeAtTheFloo
   EXPECT_NEAR(far_chair->position.x(), far + 0.25, 0.05);
   // Farther floor points are less certain: the ray-plane depth error grows ~ d^2 / (f h).
   EXPECT_GT(far_chair->covariance(0, 0), 1.5 * chair->covariance(0, 0));
+}
+
+TEST(FloorRay, TheGrossErrorCovarianceCoversABottomEdgeOffTheFloorContact) {
+  // The monocular mount of the built-in world (0.9 m, 15 deg down), a chair box 150 px tall with its
+  // bottom edge at v = 330, and the same box with the bottom edge 30 % of its height higher (cut
+  // short: seed 002's second cluster): the cut one lands farther along the ray, outside the gate of
+  // the object's converged estimate (whose covariance is small next to one view's) under its ordinary
+  // covariance, inside it under the gross one.
+  const CameraView view = View(Pose2(), CameraMountFromTilt({0.0, 0.0, 0.9}, 15.0 * kPi / 180.0));
+  FloorRayOptions options;
+  ApplyPlottingRules(PlottingRules::kSemnav, options);
+  options.size_check.enabled = false;
+  options.centre_shift.enabled = false;
+  const FloorRayProjector ours(options);
+  const auto good = ours.Project(Box(320, 330 - 75, 90, 150), view);
+  const auto cut = ours.Project(Box(320, 330 - 45 - 52.5, 90, 105), view);
+  ASSERT_TRUE(good && cut);
+  const Eigen::Vector2d d = (cut->position - good->position).head<2>();
+  const auto a = ours.IntersectFloor({320, 330}, view.camera, view.T_world_camera());
+  const auto b = ours.IntersectFloor({320, 285}, view.camera, view.T_world_camera());
+  ASSERT_TRUE(a && b);
+  EXPECT_NEAR(d.x(), b->x() - a->x(), 1e-9);
+  EXPECT_GT(d.x(), 0.4);
+  const auto chi2 = [&](const Eigen::Matrix3d& c) { return d.dot(c.topLeftCorner<2, 2>().ldlt().solve(d)); };
+  // A hypothesis updated many times: its covariance is at semnav fusion's floor (process noise 3 cm,
+  // min sigma 1 cm).
+  const Eigen::Matrix3d converged = (0.03 * 0.03 + 0.01 * 0.01) * Eigen::Matrix3d::Identity();
+  EXPECT_GT(chi2(converged + cut->covariance), 9.21);
+  EXPECT_LT(chi2(converged + cut->gross_covariance), 9.21);
+  // Lateral spread is the ordinary one (the mode is along the ray only); none without the option.
+  EXPECT_NEAR(cut->gross_covariance(1, 1), cut->covariance(1, 1), 1e-6);
+  options.contact_error_fraction_v = 0.0;
+  EXPECT_TRUE(FloorRayProjector(options).Project(Box(320, 255, 90, 150), view)->gross_covariance.isZero());
 }
 
 TEST(FloorRay, BoxRelativePixelNoiseMakesATallerBoxLessCertainAlongTheRay) {
