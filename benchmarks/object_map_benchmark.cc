@@ -6,12 +6,13 @@
 //
 // Scoring per run: mapped objects are matched against every object of ground_truth/objects.json (a
 // correct object is never a false positive): TP = matched mapped objects, FP = the others. Recall is
-// reported over three nested sets of ground-truth objects (RecallSet below): "seen" (the detector
-// found it at least once under its own class; the honest figure), "placeable" (of those, at least
-// one such detection projected to a world point) and "world" (every object, seen or not). For the
-// monocular camera the subset is floor-standing objects (seed 002 maps objects on the floor; the
-// ground-plane assumption cannot place a cup on a table); detections of other objects still go into
-// the map, so if they become objects they count against precision unless they match one.
+// reported over nested sets of ground-truth objects (RecallSet below): "seen" (the detector found it
+// at least once under its own class), "placeable" (of those, at least one such detection projected
+// to a world point), "world" (every object, seen or not) and "any label" (detected at least once
+// under any label: seen plus the objects only ever detected as a similar class). For the monocular
+// camera the subset is floor-standing objects (seed 002 maps objects on the floor; the ground-plane
+// assumption cannot place a cup on a table); detections of other objects still go into the map, so
+// if they become objects they count against precision unless they match one.
 //
 // Runs: per projection mode `naive` (seed 002's 15 cm rule) and `semnav`; for monocular also
 // `semnav/002`, semnav's fusion on seed 002's plotting rules (bottom third, 80 px margins), while
@@ -24,7 +25,8 @@
 // its own detector random stream, so these figures are not comparable with earlier ones.
 // Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_v3 --diagnose`):
 //   rgbd semnav      precision 95.3 % (worst seed 91.5 %), recall seen 96.3 % (752/781), world 90.6 %,
-//                    median error 0.056 m, p95 0.296 m;  rgbd naive 10.8 % / 98.1 % (seen)
+//                    median error 0.056 m, p95 0.296 m, any label 95.1 % (752/791: 10 objects were
+//                    detected only under a similar class);  rgbd naive 10.8 % / 98.1 % (seen)
 //   mono semnav      precision 94.4 % (worst 88.9 %), recall seen 92.7 % (505/545), world 88.6 %,
 //                    median 0.101 m, p95 0.353 m;  mono semnav/002 84.9 % / 54.5 % seen;  mono naive
 //                    8.4 % / 78.9 % seen (96.4 % of its 442 placeable)
@@ -82,7 +84,7 @@ struct RecallSet {
 
 struct Totals {
   int true_positives = 0, false_positives = 0;
-  RecallSet seen, placeable, world;
+  RecallSet seen, placeable, world, detected;
   std::vector<double> errors;
   std::vector<double> seed_precision;
   double seconds = 0.0;
@@ -129,6 +131,7 @@ Truth LoadTruth(const sim::Dataset& dataset) {
 struct Coverage {
   std::vector<char> subset;
   std::vector<int> seen;  // own-class detections per object
+  std::vector<int> detected;  // detections of it under any label (confused ones too)
 };
 
 void AddRecall(const std::vector<char>& members, const std::vector<char>& matched, RecallSet& r) {
@@ -181,6 +184,9 @@ void Score(const std::vector<objects::MappedObject>& mapped, const Truth& truth,
   AddRecall(seen, matched, t.seen);
   AddRecall(placeable, matched, t.placeable);
   AddRecall(coverage.subset, matched, t.world);
+  std::vector<char> detected(truth.objects.size(), 0);
+  for (std::size_t j = 0; j < detected.size(); ++j) detected[j] = coverage.subset[j] && coverage.detected[j] > 0;
+  AddRecall(detected, matched, t.detected);
   t.true_positives += tp;
   t.false_positives += fp;
   t.seed_precision.push_back(tp + fp == 0 ? 1.0 : static_cast<double>(tp) / (tp + fp));
@@ -224,7 +230,7 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
   std::vector<Run> runs = MakeRuns(mode);
   const PinholeCamera pinhole = PinholeCamera::Create(camera.intrinsics).ValueOrThrow();
   const std::size_t n = truth.objects.size();
-  Coverage coverage{mono ? truth.on_floor : std::vector<char>(n, 1), std::vector<int>(n, 0)};
+  Coverage coverage{mono ? truth.on_floor : std::vector<char>(n, 1), std::vector<int>(n, 0), std::vector<int>(n, 0)};
   for (Run& run : runs) run.placeable.assign(n, 0);
   for (std::size_t f = 0; f < camera.frames.size(); ++f) {
     const sim::DatasetFrame& frame = camera.frames[f];
@@ -241,6 +247,7 @@ void RunMode(const sim::Dataset& dataset, const Truth& truth, objects::Projectio
       const int index = l.sim_object_id >= 0 && id != truth.index_of_id.end() ? id->second : -1;
       const bool own_class = (l.sim_source == "true" || l.sim_source == "contact_error") && index >= 0;
       if (own_class) ++coverage.seen[index];
+      if (index >= 0) ++coverage.detected[index];
       for (Run& run : runs) {
         const auto projected = run.builder->Project({l.detection}, view, rgbd ? &depth : nullptr);
         if (projected.empty()) continue;
@@ -286,15 +293,17 @@ void PrintTables(const std::map<std::string, Totals>& totals, int seeds, bool di
   fmt::print("Seed 002 protocol, built-in office, {} seeds, match 0.5 m (optimal), ground-truth poses, simulated detections\n"
              "Recall subset: every object (rgbd); floor-standing objects only (mono: the ground-plane method cannot "
              "place a cup on a table). seen = detected at least once under its own class; placeable = of those, at "
-             "least one such detection projected to a world point; world = every object of the subset.\n\n",
+             "least one such detection projected to a world point; world = every object of the subset; any label = "
+             "detected at least once under any label (confused ones too).\n\n",
              seeds);
   fmt::print("| projection fusion | TP | FP | precision (worst seed) | recall seen | recall placeable | recall world | "
-             "median err (m) | p95 err (m) | ms / frame |\n|---|---|---|---|---|---|---|---|---|---|\n");
+             "recall any label | median err (m) | p95 err (m) | ms / frame |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [key, t] : totals) {
     const int claimed = t.true_positives + t.false_positives;
-    fmt::print("| {} | {} | {} | {:.1f} % ({:.1f} %) | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} |\n", key,
+    fmt::print("| {} | {} | {} | {:.1f} % ({:.1f} %) | {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} |\n", key,
                t.true_positives, t.false_positives, claimed == 0 ? 100.0 : 100.0 * t.true_positives / claimed,
                100 * Worst(t.seed_precision), RecallCell(t.seen), RecallCell(t.placeable), RecallCell(t.world),
+               RecallCell(t.detected),
                objects::Percentile(t.errors, 50), objects::Percentile(t.errors, 95), 1e3 * t.seconds / std::max(1, t.frames));
   }
   if (!diagnose) return;
