@@ -5,17 +5,22 @@
 # loading, SLAM, map and trajectory writing). Prints one table.
 #   usage: benchmarks/slam_benchmark.sh [BUILD_DIR (default build/release)] [LOGS...]
 #
-# Measured 2026-12-14, `benchmarks/slam_benchmark.sh build/release`, shared 2-core VM with the other
-# sessions running (CPU seconds vary by about +-1 s from run to run; aces graph measured 5.5-7.2 s):
+# Measured 2026-12-14 05:50 UTC, `benchmarks/slam_benchmark.sh build/release`, shared 2-core VM with
+# the other sessions running (load 4-5; CPU seconds vary by about +-30 % from run to run: graph intel
+# 8.1-11.0 s, aces 4.2-5.4, mit-csail 3.8-5.0 over this session's runs, where the table before this one
+# had 8.08 / 6.61 / 3.94 at a lower load):
 #   | log       | mode  | abs. transl. error (m) | abs. rot. (deg) | CPU (s) | peak RSS (MB) |
-#   | intel     | graph | 0.0182 +- 0.0130       | 0.297           | 8.08    | 125.2         |
-#   | intel     | rbpf  | 0.1523 +- 0.4526       | 1.731           | 30.24   | 78.3          |
-#   | aces      | graph | 0.0360 +- 0.0327       | 0.357           | 6.61    | 133.8         |
-#   | aces      | rbpf  | 0.0920 +- 0.2606       | 1.182           | 17.60   | 94.1          |
-#   | mit-csail | graph | 0.0280 +- 0.0225       | 0.343           | 3.94    | 108.5         |
-#   | mit-csail | rbpf  | 0.0538 +- 0.0481       | 2.441           | 29.40   | 98.7          |
-# Before the occupancy-weighted front-end field (graph_slam.h front_end_field_by_occupancy): graph
-# intel 0.0197 m / 9.25 s, aces 0.0378 m / 5.43 s, mit-csail 0.0296 m / 4.06 s.
+#   | intel     | graph | 0.0176 +- 0.0123       | 0.294           | 9.32    | 126.9         |
+#   | intel     | rbpf  | 0.0420 +- 0.0402       | 1.473           | 12.11   | 81.6          |
+#   | aces      | graph | 0.0349 +- 0.0316       | 0.347           | 5.44    | 134.7         |
+#   | aces      | rbpf  | 0.2012 +- 0.8338       | 1.257           | 9.56    | 95.9          |
+#   | mit-csail | graph | 0.0276 +- 0.0230       | 0.325           | 5.01    | 107.9         |
+#   | mit-csail | rbpf  | 0.0484 +- 0.0455       | 2.377           | 13.47   | 99.1          |
+# Graph mode: sub-cell kernels (graph_slam.h sub_cell_field; before: intel 0.0182, aces 0.0360,
+# mit-csail 0.0280 m) and FieldPyramid built with SIMD cv::max (aces' 528 pyramid builds were half
+# its CPU: 6.5-7.0 -> 4.4-4.5 s back to back, identical trajectory). Before the occupancy-weighted
+# front-end field (graph_slam.h front_end_field_by_occupancy): graph intel 0.0197 m / 9.25 s, aces
+# 0.0378 m / 5.43 s, mit-csail 0.0296 m / 4.06 s.
 # Targets (issue 3): <= 0.031 m on all three (aces misses), CPU <= 1/5 of GMapping's (intel <= ~11 s,
 # aces <= 5.8 s, mit-csail <= 10.8 s), intel peak RSS <= 136 MB.
 set -euo pipefail
