@@ -89,12 +89,14 @@ demo::CommandOutcome AnswerCommand(const std::string& command, int index, const 
     for (const auto& truth : context.ground_truth) {
       if (truth.class_name != result->target.class_name) continue;
       if ((truth.position.head<2>() - result->target.position.head<2>()).norm() > 1.0) continue;
-      outcome.goal_to_object_m = std::min(outcome.goal_to_object_m, DistanceToFootprint(truth, result->goal.translation()));
+      outcome.goal_to_object_m =
+          std::min(outcome.goal_to_object_m, DistanceToFootprint(truth, result->goal.translation()));
       outcome.end_to_object_m = std::min(outcome.end_to_object_m, DistanceToFootprint(truth, end));
     }
   }
   const CellIndex goal_cell = context.map->WorldToCell(result->goal.translation());
-  outcome.goal_clearance_m = context.map->Contains(goal_cell) ? context.distance_to_occupied.at<float>(goal_cell.y, goal_cell.x) : 0.0;
+  outcome.goal_clearance_m =
+      context.map->Contains(goal_cell) ? context.distance_to_occupied.at<float>(goal_cell.y, goal_cell.x) : 0.0;
   const cv::Mat picture = nav::RenderNavigation(*context.semantic_map, &*result);
   outcome.picture = fmt::format("command_{}.png", index + 1);
   io::WritePng(out / outcome.picture, picture).ThrowIfError();
@@ -182,7 +184,8 @@ void WriteBundleStage(const fs::path& bundle_dir, const demo::SlamStage& slam, c
 
 void WriteReports(const fs::path& bundle_dir, std::uint64_t seed, const sim::SimulationSummary& summary,
                   const demo::SlamStage& slam, const demo::MappingStage& mapping, const objects::Evaluation& evaluation,
-                  const std::vector<demo::CommandOutcome>& outcomes, const demo::Timings& timings, double robot_radius) {
+                  const std::vector<demo::CommandOutcome>& outcomes, const demo::Timings& timings,
+                  double robot_radius) {
   WriteFileAtomically(bundle_dir / "report.md",
                       demo::FormatReport(seed, summary, slam, mapping, evaluation, outcomes, timings, robot_radius))
       .ThrowIfError();

@@ -112,7 +112,9 @@ SlamStage RunSlamStage(const sim::Dataset& dataset) {
 
 MappingStage RunMappingStage(const sim::Dataset& dataset, const sim::World& world, const SlamStage& slam) {
   const sim::DatasetCamera* camera = dataset.camera("rgbd");
-  if (camera == nullptr) throw SemnavError(MakeError(ErrorCode::kNotFound, "dataset has no rgbd camera").WithFile(dataset.root.string()));
+  if (camera == nullptr) {
+    throw SemnavError(MakeError(ErrorCode::kNotFound, "dataset has no rgbd camera").WithFile(dataset.root.string()));
+  }
   objects::MapBuilderOptions options;
   options.projection = objects::ProjectionMode::kRgbdLookup;
   objects::AlignVisibilityWithProjection(options);

@@ -51,9 +51,10 @@ std::string FormatReport(std::uint64_t seed, const sim::SimulationSummary& simul
   md += "## SLAM against ground truth\n\nPosition error at every scan (SLAM map frame anchored on the first "
         "ground-truth pose, no fitting).\n\n| | mean (m) | RMS (m) | max (m) | final (m) | mean yaw (deg) |\n"
         "|---|---|---|---|---|---|\n";
-  for (const auto& [name, e] : {std::pair{"SLAM (default mode)", slam.slam_errors}, std::pair{"raw wheel odometry", slam.odometry_errors}}) {
-    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} |\n", name, e.mean_m, e.rms_m, e.max_m, e.final_m,
-                      e.mean_yaw_deg);
+  for (const auto& [name, e] :
+       {std::pair{"SLAM (default mode)", slam.slam_errors}, std::pair{"raw wheel odometry", slam.odometry_errors}}) {
+    md += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} |\n", name, e.mean_m, e.rms_m, e.max_m,
+                      e.final_m, e.mean_yaw_deg);
   }
   md += fmt::format("\n{} of {} scans integrated.\n\n", slam.integrated_scans, slam.stamps.size());
   md += fmt::format("## Object map\n\n{} frames, {} detections, {} projected, {} objects mapped. Matching within "
@@ -64,7 +65,9 @@ std::string FormatReport(std::uint64_t seed, const sim::SimulationSummary& simul
                     mapping.rooms.door_plates.size(),
                     [&] {
                       std::string numbers;
-                      for (const auto& p : mapping.rooms.door_plates) numbers += (numbers.empty() ? "" : ", ") + p.number;
+                      for (const auto& p : mapping.rooms.door_plates) {
+                        numbers += (numbers.empty() ? "" : ", ") + p.number;
+                      }
                       return numbers;
                     }(),
                     mapping.rejected_plates.size());
@@ -72,25 +75,29 @@ std::string FormatReport(std::uint64_t seed, const sim::SimulationSummary& simul
     md += fmt::format("- rejected \"{}\" at ({:.2f}, {:.2f}): {}\n", r.text, r.position.x(), r.position.y(), r.reason);
   }
   if (!mapping.rejected_plates.empty()) md += "\n";
-  md += fmt::format("## Commands\n\nRobot radius / safety distance psi = {:.2f} m. Goal checks: >= psi from every "
-                    "occupied cell of the SLAM map, <= 1 m from the named object's true footprint (a room: its true "
-                    "outline). The simulated robot then drives the path from where it really is at the end of the route, "
-                    "steering by its pose in the SLAM map (dead reckoning corrected by matching a simulated scan of the "
-                    "true world against the map at 5 Hz); it must arrive, end <= 1 m from the named object in reality "
-                    "and never come closer than psi to anything. Every command starts from that same pose.\n\n"
-                    "| command | target | path (m) | plan (ms) | goal clearance (m) | goal to object (m) | drive | robot to object at the end (m) | min clearance on the drive (m) | ok | picture |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|\n",
-                    psi);
+  md += fmt::format(
+      "## Commands\n\nRobot radius / safety distance psi = {:.2f} m. Goal checks: >= psi from every "
+      "occupied cell of the SLAM map, <= 1 m from the named object's true footprint (a room: its true "
+      "outline). The simulated robot then drives the path from where it really is at the end of the route, "
+      "steering by its pose in the SLAM map (dead reckoning corrected by matching a simulated scan of the "
+      "true world against the map at 5 Hz); it must arrive, end <= 1 m from the named object in reality "
+      "and never come closer than psi to anything. Every command starts from that same pose.\n\n"
+      "| command | target | path (m) | plan (ms) | goal clearance (m) | goal to object (m) | drive | robot to object "
+      "at the end (m) | min clearance on the drive (m) | ok | picture |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n",
+      psi);
   for (const auto& o : outcomes) {
     if (!o.result) {
       md += fmt::format("| {} | **failed**: {} | | | | | | | | no | |\n", o.command, o.error);
       continue;
     }
     const auto& r = *o.result;
-    md += fmt::format("| {} | {} | {:.2f} | {:.1f} | {:.2f} | {:.2f} | {} ({:.0f} s; estimate vs truth {:.2f} m) | {:.2f} | {:.2f} | {} | {} |\n",
-                      o.command, TargetName(r), r.path.length_m, r.planning_ms, o.goal_clearance_m, o.goal_to_object_m,
-                      o.drive.arrived ? "arrived" : "not arrived", o.drive.seconds, o.drive.localisation_error_m,
-                      o.end_to_object_m, o.drive.min_clearance_m, CommandSucceeded(o, psi) ? "yes" : "no", o.picture);
+    md += fmt::format(
+        "| {} | {} | {:.2f} | {:.1f} | {:.2f} | {:.2f} | {} ({:.0f} s; estimate vs truth {:.2f} m) | {:.2f} | {:.2f} | "
+        "{} | {} |\n",
+        o.command, TargetName(r), r.path.length_m, r.planning_ms, o.goal_clearance_m, o.goal_to_object_m,
+        o.drive.arrived ? "arrived" : "not arrived", o.drive.seconds, o.drive.localisation_error_m, o.end_to_object_m,
+        o.drive.min_clearance_m, CommandSucceeded(o, psi) ? "yes" : "no", o.picture);
   }
   md += "\nWhy each target:\n\n";
   for (const auto& o : outcomes) {
@@ -164,7 +171,8 @@ std::string FormatSummary(const SlamStage& slam, const objects::Evaluation& eval
   for (const auto& o : outcomes) ok += CommandSucceeded(o, psi) ? 1 : 0;
   return fmt::format(
       "demo: SLAM mean error {:.3f} m (odometry {:.3f} m); object map precision {:.1f} % recall {:.1f} %, median "
-      "error {:.3f} m; {}/{} commands passed (goal >= psi from obstacles, <= 1 m from the target, arrived); {:.1f} s in total\n"
+      "error {:.3f} m; {}/{} commands passed (goal >= psi from obstacles, <= 1 m from the target, arrived); {:.1f} s "
+      "in total\n"
       "demo: wrote {}/report.md\n",
       slam.slam_errors.mean_m, slam.odometry_errors.mean_m, 100.0 * evaluation.overall.precision(),
       100.0 * evaluation.overall.recall(), evaluation.median_error, ok, outcomes.size(), timings.total, out.string());

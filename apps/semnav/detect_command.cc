@@ -75,7 +75,8 @@ void DetectOne(Detector& detector, const ImageInput& input, const DetectArgs& ar
   Annotated a;
   a.path = out_is_file ? fs::path(args.out) : fs::path(args.out) / (input.path.stem().string() + ".png");
   if (!cv::imencode(a.path.extension().string(), canvas, a.bytes)) {
-    throw SemnavError(MakeError(ErrorCode::kInvalidArgument, "cannot encode an image of this type").WithFile(a.path.string()));
+    throw SemnavError(
+        MakeError(ErrorCode::kInvalidArgument, "cannot encode an image of this type").WithFile(a.path.string()));
   }
   run->annotated.push_back(std::move(a));
 }
@@ -94,9 +95,12 @@ int RunDetect(const DetectArgs& args) {
     }
   }
   for (const Annotated& a : run.annotated) {
-    WriteFileAtomically(a.path, std::string_view(reinterpret_cast<const char*>(a.bytes.data()), a.bytes.size())).ThrowIfError();
+    WriteFileAtomically(a.path, std::string_view(reinterpret_cast<const char*>(a.bytes.data()), a.bytes.size()))
+        .ThrowIfError();
   }
-  if (!args.json.empty()) WriteFileAtomically(args.json, (single ? run.json[0] : run.json).dump(1) + "\n").ThrowIfError();
+  if (!args.json.empty()) {
+    WriteFileAtomically(args.json, (single ? run.json[0] : run.json).dump(1) + "\n").ThrowIfError();
+  }
   fmt::print("semnav detect: {}: {} detection(s); {}\n", detector->card().name, run.detections, run.summary.OneLine());
   return kExitOk;
 }
@@ -109,10 +113,12 @@ SEMNAV_COMMAND(CommandSpec{
       app.add_option("input", args->input, "An image, a folder of images, or a TUM RGB-D folder (rgb.txt)")->required();
       app.add_option("--out", args->out, "Annotated image (one input) or folder for <name>.png files");
       app.add_option("--json", args->json, "Write detections and per-stage timing as JSON");
-      app.add_option("--threads", args->threads, "OpenCV threads (0 = OpenCV's default)")->check(CLI::NonNegativeNumber);
+      app.add_option("--threads", args->threads, "OpenCV threads (0 = OpenCV's default)")
+          ->check(CLI::NonNegativeNumber);
       app.add_option("--score-threshold", args->score_threshold, "Override the card's score threshold");
       app.add_option("--nms-threshold", args->nms_threshold, "Override the card's NMS IoU threshold");
-      app.add_option("--classes", args->classes, "Keep only these classes (comma separated COCO names)")->delimiter(',');
+      app.add_option("--classes", args->classes, "Keep only these classes (comma separated COCO names)")
+          ->delimiter(',');
       return [args] { return RunDetect(*args); };
     }});
 

@@ -40,7 +40,8 @@ TEST(AtomicFile, ReadMissingFileNamesIt) {
 }
 
 TEST(Error, OneLineFormat) {
-  const Error e = MakeError(ErrorCode::kParseError, "must be > 0").WithFile("map.yaml").WithLine(3).WithField("resolution");
+  const Error e =
+      MakeError(ErrorCode::kParseError, "must be > 0").WithFile("map.yaml").WithLine(3).WithField("resolution");
   EXPECT_EQ(e.ToString(), "map.yaml:3: resolution: must be > 0");
 }
 

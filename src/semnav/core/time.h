@@ -20,7 +20,9 @@ class Time {
   double seconds() const { return static_cast<double>(ns_) * 1e-9; }
   // ROS header.stamp fields.
   std::int32_t sec() const { return static_cast<std::int32_t>(FloorDiv(ns_, 1'000'000'000)); }
-  std::uint32_t nanosec() const { return static_cast<std::uint32_t>(ns_ - FloorDiv(ns_, 1'000'000'000) * 1'000'000'000); }
+  std::uint32_t nanosec() const {
+    return static_cast<std::uint32_t>(ns_ - FloorDiv(ns_, 1'000'000'000) * 1'000'000'000);
+  }
 
   constexpr auto operator<=>(const Time&) const = default;
   // Difference in seconds.

@@ -41,7 +41,8 @@ Result<OccupancyGrid> OccupancyGrid::FromMessage(const msg::OccupancyGrid& messa
                                                  const OccupancyGridOptions& options) {
   if (Status s = options.Validate(); !s.ok()) return s.error();
   if (std::abs(message.info.origin.yaw()) > 1e-9) {
-    return MakeError(ErrorCode::kUnsupported, "rotated map origins are not supported by OccupancyGrid").WithField("origin");
+    return MakeError(ErrorCode::kUnsupported, "rotated map origins are not supported by OccupancyGrid")
+        .WithField("origin");
   }
   if (message.data.size() != static_cast<std::size_t>(message.info.width) * message.info.height) {
     return MakeError(ErrorCode::kInvalidArgument, "data size does not match width x height").WithField("data");
@@ -163,8 +164,10 @@ void OccupancyGrid::Resize(const CellIndex& new_min, int new_width, int new_heig
     const std::size_t src = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
     const std::size_t dst = static_cast<std::size_t>(y - new_min.y) * static_cast<std::size_t>(new_width) +
                             static_cast<std::size_t>(-new_min.x);
-    std::copy_n(log_odds_.begin() + static_cast<std::ptrdiff_t>(src), width_, log_odds.begin() + static_cast<std::ptrdiff_t>(dst));
-    std::copy_n(known_.begin() + static_cast<std::ptrdiff_t>(src), width_, known.begin() + static_cast<std::ptrdiff_t>(dst));
+    std::copy_n(log_odds_.begin() + static_cast<std::ptrdiff_t>(src), width_,
+                log_odds.begin() + static_cast<std::ptrdiff_t>(dst));
+    std::copy_n(known_.begin() + static_cast<std::ptrdiff_t>(src), width_,
+                known.begin() + static_cast<std::ptrdiff_t>(dst));
     std::copy_n(batch_stamp_.begin() + static_cast<std::ptrdiff_t>(src), width_,
                 batch_stamp.begin() + static_cast<std::ptrdiff_t>(dst));
   }

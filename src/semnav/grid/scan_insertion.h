@@ -5,8 +5,8 @@
 //   [x, y] = [x_t, y_t] + z_i [cos(theta_t + eps_i), sin(theta_t + eps_i)],
 // every cell the beam crosses gets a miss update, the cell it ends in a hit update. Each cell is
 // updated at most once per scan (so at most once per beam), and hits win over misses within a scan
-// (Cartographer's rule), which keeps thin walls seen at grazing angles. Readings with no return (>= range_max) clear free space up to a limit
-// and never mark; invalid readings (NaN, below range_min) are skipped.
+// (Cartographer's rule), which keeps thin walls seen at grazing angles. Readings with no return (>= range_max) clear
+// free space up to a limit and never mark; invalid readings (NaN, below range_min) are skipped.
 
 #include <Eigen/Core>
 #include <cmath>

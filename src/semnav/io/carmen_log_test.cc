@@ -172,7 +172,8 @@ INSTANTIATE_TEST_SUITE_P(
     AllCases, CarmenBadInput,
     ::testing::Values(
         BadLine{"TruncatedFlaser", "FLASER 5 1.0 2.0 3.0 4.0\n", "3: FLASER: truncated line: 6 of 16 fields (5 beams)"},
-        BadLine{"TruncatedMidPose", "FLASER 2 1.0 2.0 0 0 0 0 0", "3: FLASER: truncated line: 9 of 13 fields (2 beams)"},
+        BadLine{"TruncatedMidPose", "FLASER 2 1.0 2.0 0 0 0 0 0",
+                "3: FLASER: truncated line: 9 of 13 fields (2 beams)"},
         BadLine{"NonNumericRange", "FLASER 3 1.0 abc 3.0 0 0 0 0 0 0 1.0 h 1.0\n",
                 "3: FLASER range 2: 'abc' is not a number"},
         BadLine{"BeamCountTooLarge", "FLASER 4 1.0 2.0 3.0 0 0 0 0 0 0 1.0 h 1.0\n",

@@ -35,7 +35,9 @@ JsonValue JsonValue::operator[](std::size_t index) const {
   const nlohmann::json& j = raw();
   if (!j.is_array()) Fail(fmt::format("expected an array, got {}", TypeName(j)));
   const std::string child = fmt::format("{}[{}]", path_, index);
-  if (index >= j.size()) JsonValue(nullptr, child, file_).Fail(fmt::format("missing (array has {} elements)", j.size()));
+  if (index >= j.size()) {
+    JsonValue(nullptr, child, file_).Fail(fmt::format("missing (array has {} elements)", j.size()));
+  }
   return JsonValue(&j[index], child, file_);
 }
 
@@ -96,7 +98,8 @@ Result<JsonFile> ReadJsonFile(const std::filesystem::path& path) {
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based offset of the offending byte; count the lines before it.
     const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text->size());
-    const int line = 1 + static_cast<int>(std::count(text->begin(), text->begin() + static_cast<std::ptrdiff_t>(end), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(text->begin(), text->begin() + static_cast<std::ptrdiff_t>(end), '\n'));
     std::string what = e.what();
     // nlohmann's message is "[json.exception.parse_error.101] parse error at line L, column C: <what>".
     if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);

@@ -56,7 +56,8 @@ class JsonValue {
 class JsonFile {
  public:
   JsonFile(nlohmann::json json, std::string file)
-      : json_(std::make_shared<nlohmann::json>(std::move(json))), file_(std::make_shared<const std::string>(std::move(file))) {}
+      : json_(std::make_shared<nlohmann::json>(std::move(json))),
+        file_(std::make_shared<const std::string>(std::move(file))) {}
   JsonValue root() const { return JsonValue(json_.get(), "", file_); }
   const nlohmann::json& json() const { return *json_; }
 

@@ -46,10 +46,12 @@ TEST(Json, SyntaxErrorsHaveTheirLine) {
   std::ofstream(path) << "{\n  \"a\": 1,\n  \"b\": ]\n}\n";
   const auto result = ReadJsonFile(path);
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.error().ToString().rfind(path.string() + ":3: JSON syntax error: ", 0), 0u) << result.error().ToString();
+  EXPECT_EQ(result.error().ToString().rfind(path.string() + ":3: JSON syntax error: ", 0), 0u)
+      << result.error().ToString();
   const auto missing = ReadJsonFile(dir.path() / "none.json");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().ToString(), (dir.path() / "none.json").string() + ": cannot open: No such file or directory");
+  EXPECT_EQ(missing.error().ToString(),
+            (dir.path() / "none.json").string() + ": cannot open: No such file or directory");
 }
 
 TEST(Json, WritesAtomicallyAndReadsBack) {
@@ -61,7 +63,8 @@ TEST(Json, WritesAtomicallyAndReadsBack) {
   EXPECT_EQ(ReadFile(dir.path() / "sub/out.json").value(), "{\n  \"z\": 1,\n  \"a\": [\n    1.5,\n    2.5\n  ]\n}\n");
   EXPECT_DOUBLE_EQ(ReadJsonFile(dir.path() / "sub/out.json").value().root()["a"][1].Number(), 2.5);
   // Only the final file is left in the folder (no temporary).
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path() / "sub"), std::filesystem::directory_iterator()), 1);
+  EXPECT_EQ(
+      std::distance(std::filesystem::directory_iterator(dir.path() / "sub"), std::filesystem::directory_iterator()), 1);
 }
 
 }  // namespace

@@ -93,8 +93,8 @@ TEST(LogInfoCommand, BadLogExitsWithTwoAndOneLine) {
   semnav::testing::TemporaryDirectory dir;
   const auto path = dir.path() / "bad.clf";
   std::ofstream(path) << "FLASER 3 1.0 2.0\n";
-  const auto result =
-      semnav::testing::RunCommand(fmt::format("'{}' log-info '{}'", semnav::testing::CliPath().string(), path.string()));
+  const auto result = semnav::testing::RunCommand(
+      fmt::format("'{}' log-info '{}'", semnav::testing::CliPath().string(), path.string()));
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.output, "semnav: " + path.string() + ":1: FLASER: truncated line: 4 of 14 fields (3 beams)\n");
   const auto usage = semnav::testing::RunCommand(fmt::format("'{}' log-info", semnav::testing::CliPath().string()));

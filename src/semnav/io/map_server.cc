@@ -75,7 +75,9 @@ void ValidateMetadata(const YAML::Node& root, const YamlErrors& errors, const Ma
     errors.Fail(root["resolution"].Mark(), "resolution", fmt::format("must be > 0 (got {})", m.resolution));
   }
   for (const auto& [key, value] : {std::pair{"occupied_thresh", m.occupied_thresh}, {"free_thresh", m.free_thresh}}) {
-    if (value < 0.0 || value > 1.0) errors.Fail(root[key].Mark(), key, fmt::format("must be in [0, 1] (got {})", value));
+    if (value < 0.0 || value > 1.0) {
+      errors.Fail(root[key].Mark(), key, fmt::format("must be in [0, 1] (got {})", value));
+    }
   }
   if (m.free_thresh > m.occupied_thresh) {
     errors.Fail(root["free_thresh"].Mark(), "free_thresh",
@@ -83,7 +85,8 @@ void ValidateMetadata(const YAML::Node& root, const YamlErrors& errors, const Ma
   }
 }
 
-MapServerMetadata ParseMetadata(const YAML::Node& root, const std::filesystem::path& yaml_path, const YamlErrors& errors) {
+MapServerMetadata ParseMetadata(const YAML::Node& root, const std::filesystem::path& yaml_path,
+                                const YamlErrors& errors) {
   if (!root.IsMap()) errors.Fail(root.Mark(), "", "expected a mapping of map_server fields");
   for (const auto& entry : root) {
     const std::string key = entry.first.Scalar();
@@ -126,15 +129,16 @@ cv::Mat LoadImage(const MapServerMetadata& m, const std::filesystem::path& yaml_
                                         fmt::format("map image '{}' not found", m.image.string()));
   }
   std::string extension = m.image.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (extension == ".pgm") return internal::DecodePgm(ReadFile(m.image).ValueOrThrow(), m.image.string());
   cv::Mat image = cv::imread(m.image.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) {
     throw SemnavError(MakeError(ErrorCode::kParseError, "cannot decode the image").WithFile(m.image.string()));
   }
   if (image.depth() != CV_8U || image.channels() == 2) {
-    throw SemnavError(
-        MakeError(ErrorCode::kUnsupported, "only 8-bit grey, BGR or BGRA map images are supported").WithFile(m.image.string()));
+    throw SemnavError(MakeError(ErrorCode::kUnsupported, "only 8-bit grey, BGR or BGRA map images are supported")
+                          .WithFile(m.image.string()));
   }
   return image;
 }
@@ -190,7 +194,8 @@ msg::OccupancyGrid OccupancyGridFromImage(const cv::Mat& image, const MapServerM
   grid.info.height = static_cast<std::uint32_t>(image.rows);
   grid.info.origin = Pose3(Eigen::Quaterniond(Eigen::AngleAxisd(m.origin_yaw, Eigen::Vector3d::UnitZ())),
                            Eigen::Vector3d(m.origin_x, m.origin_y, 0.0));
-  grid.data.assign(static_cast<std::size_t>(image.cols) * static_cast<std::size_t>(image.rows), msg::OccupancyGrid::kUnknown);
+  grid.data.assign(static_cast<std::size_t>(image.cols) * static_cast<std::size_t>(image.rows),
+                   msg::OccupancyGrid::kUnknown);
   const int channels = image.channels();
   for (int row = 0; row < image.rows; ++row) {
     const std::uint8_t* pixels = image.ptr<std::uint8_t>(row);

@@ -94,7 +94,8 @@ TEST(MapServer, ScaleAndRawModes) {
   image.at<cv::Vec4b>(0, 1) = {100, 100, 100, 0};
   image.at<cv::Vec4b>(0, 2) = {42, 42, 42, 255};
   ASSERT_TRUE(cv::imwrite((dir.path() / "m.png").string(), image));
-  const std::string common = "image: m.png\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const std::string common =
+      "image: m.png\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   WriteBytes(dir.path() / "scale.yaml", common + "negate: 0\nmode: scale\n");
   const auto scale = ReadMapServerMap(dir.path() / "scale.yaml");
   ASSERT_TRUE(scale.ok()) << scale.error().ToString();
@@ -146,8 +147,9 @@ INSTANTIATE_TEST_SUITE_P(
                "map.pgm:4: pixel data has 7 bytes, 3 x 2 needs 6"},
         BadMap{"MissingResolution", "image: map.pgm\n" + kYamlTail, kGoodPgm,
                "map.yaml:1: resolution: missing (map_server requires it)"},
-        BadMap{"MissingOrigin", "image: map.pgm\nresolution: 0.05\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n",
-               kGoodPgm, "map.yaml:1: origin: missing (map_server requires it)"},
+        BadMap{"MissingOrigin",
+               "image: map.pgm\nresolution: 0.05\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", kGoodPgm,
+               "map.yaml:1: origin: missing (map_server requires it)"},
         BadMap{"NegativeResolution", "image: map.pgm\nresolution: -0.05\n" + kYamlTail, kGoodPgm,
                "map.yaml:2: resolution: must be > 0 (got -0.05)"},
         BadMap{"NonNumericResolution", "image: map.pgm\nresolution: fine\n" + kYamlTail, kGoodPgm,
@@ -156,10 +158,13 @@ INSTANTIATE_TEST_SUITE_P(
                "map.yaml:7: mode: unknown mode 'fancy' (trinary, scale or raw)"},
         BadMap{"UnknownKey", "image: map.pgm\nresolution: 0.05\nresolutoin: 0.1\n" + kYamlTail, kGoodPgm,
                "map.yaml:3: resolutoin: unknown key"},
-        BadMap{"BadOrigin", "image: map.pgm\nresolution: 0.05\norigin: [1, 2]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.1\n",
+        BadMap{"BadOrigin",
+               "image: map.pgm\nresolution: 0.05\norigin: [1, 2]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.1\n",
                kGoodPgm, "map.yaml:3: origin: must be [x, y, yaw]"},
-        BadMap{"ThresholdsSwapped", "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.2\nfree_thresh: 0.6\n",
-               kGoodPgm, "map.yaml:6: free_thresh: 0.6 is above occupied_thresh 0.2"},
+        BadMap{
+            "ThresholdsSwapped",
+            "image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.2\nfree_thresh: 0.6\n",
+            kGoodPgm, "map.yaml:6: free_thresh: 0.6 is above occupied_thresh 0.2"},
         BadMap{"YamlSyntax", "image: map.pgm\nresolution: [0.05\n", kGoodPgm,
                "map.yaml:3: YAML syntax error: end of sequence flow not found"}),
     [](const ::testing::TestParamInfo<BadMap>& info) { return info.param.name; });

@@ -11,7 +11,9 @@ namespace {
 TEST(NumericTable, SkipsCommentsAndBlankLinesAndKeepsLineNumbers) {
   testing::TemporaryDirectory dir;
   const auto path = dir.path() / "table.txt";
-  ASSERT_TRUE(WriteFileAtomically(path, "# a b c\n\n1 2 3\n  \t\r\n-4.5 5e-1 6 trailing words\n   # indented comment\n7 8 9\n").ok());
+  ASSERT_TRUE(
+      WriteFileAtomically(path, "# a b c\n\n1 2 3\n  \t\r\n-4.5 5e-1 6 trailing words\n   # indented comment\n7 8 9\n")
+          .ok());
   auto rows = ReadNumericTable(path, 3, "a b c");
   ASSERT_TRUE(rows.ok()) << rows.error().ToString();
   ASSERT_EQ(rows->size(), 3u);

@@ -28,7 +28,9 @@ Result<std::vector<StampedFile>> ReadList(const std::filesystem::path& path) {
     std::istringstream fields(line);
     StampedFile f;
     if (!(fields >> f.stamp >> f.file)) {
-      return MakeError(ErrorCode::kParseError, "expected 'timestamp filename'").WithFile(path.string()).WithLine(number);
+      return MakeError(ErrorCode::kParseError, "expected 'timestamp filename'")
+          .WithFile(path.string())
+          .WithLine(number);
     }
     out.push_back(f);
   }

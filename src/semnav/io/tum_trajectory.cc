@@ -40,7 +40,9 @@ Result<std::vector<StampedPose3>> ReadTumTrajectory(const std::filesystem::path&
     const std::vector<double>& v = row.values;
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) {
-      return MakeError(ErrorCode::kParseError, "quaternion is not of unit length").WithFile(path.string()).WithLine(row.line);
+      return MakeError(ErrorCode::kParseError, "quaternion is not of unit length")
+          .WithFile(path.string())
+          .WithLine(row.line);
     }
     poses.push_back({Time::FromSeconds(v[0]), Pose3(q, Eigen::Vector3d(v[1], v[2], v[3]))});
   }

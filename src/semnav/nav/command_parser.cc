@@ -20,7 +20,8 @@ std::vector<std::string> Tokens(const std::string& normalized) {
 }
 
 bool IsNumber(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 // The first class named in tokens[begin, end): longest phrase (up to three words) first.
@@ -47,7 +48,8 @@ std::string ExtractRoom(std::vector<std::string>& tokens) {
     std::size_t first = i;
     if (first > 0 && (tokens[first - 1] == "the" || tokens[first - 1] == "a")) --first;
     if (first > 0 && (tokens[first - 1] == "in" || tokens[first - 1] == "inside" || tokens[first - 1] == "of")) --first;
-    tokens.erase(tokens.begin() + static_cast<std::ptrdiff_t>(first), tokens.begin() + static_cast<std::ptrdiff_t>(j + 1));
+    tokens.erase(tokens.begin() + static_cast<std::ptrdiff_t>(first),
+                 tokens.begin() + static_cast<std::ptrdiff_t>(j + 1));
     return number;
   }
   return {};
@@ -82,7 +84,8 @@ Result<ParsedCommand> ParseCommand(const std::string& text) {
   if (on < tokens.size()) {
     const std::optional<std::string> support = FindClass(tokens, on + 1, tokens.size());
     if (!support) {
-      return MakeError(ErrorCode::kNotFound, fmt::format("'{}': no known object after 'on'", text)).WithField("command");
+      return MakeError(ErrorCode::kNotFound, fmt::format("'{}': no known object after 'on'", text))
+          .WithField("command");
     }
     command.support_class = *support;
   }
@@ -93,8 +96,9 @@ Result<ParsedCommand> ParseCommand(const std::string& text) {
     command.kind = ParsedCommand::Kind::kRoom;
     command.room = room;
   } else {
-    return MakeError(ErrorCode::kNotFound,
-                     fmt::format("'{}' names no known object or room (e.g. \"find a bottle\", \"go to room 805\")", text))
+    return MakeError(
+               ErrorCode::kNotFound,
+               fmt::format("'{}' names no known object or room (e.g. \"find a bottle\", \"go to room 805\")", text))
         .WithField("command");
   }
   return command;

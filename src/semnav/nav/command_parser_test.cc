@@ -42,7 +42,9 @@ TEST(ClassNames, PluralsReadAsEnglishAndParseBack) {
   EXPECT_EQ(PluralOf("knife"), "knives");
   EXPECT_EQ(PluralOf("scissors"), "scissors");
   // Every regular plural a message prints is understood again in a command.
-  for (const std::string& name : CocoClassNames()) EXPECT_EQ(CanonicalClassName(PluralOf(name)), name) << PluralOf(name);
+  for (const std::string& name : CocoClassNames()) {
+    EXPECT_EQ(CanonicalClassName(PluralOf(name)), name) << PluralOf(name);
+  }
 }
 
 TEST(CommandParser, ObjectCommands) {
@@ -72,7 +74,8 @@ TEST(CommandParser, Relations) {
   EXPECT_EQ(in.kind, ParsedCommand::Kind::kObject);
   EXPECT_EQ(in.class_name, "chair");
   EXPECT_EQ(in.room, "803");
-  EXPECT_EQ(Parse("bring me the bottle on the dining table in room 804").Describe(), "bottle on dining table in room 804");
+  EXPECT_EQ(Parse("bring me the bottle on the dining table in room 804").Describe(),
+            "bottle on dining table in room 804");
 }
 
 TEST(CommandParser, Rooms) {

@@ -11,7 +11,9 @@ Status CostmapOptions::Validate() const {
   auto invalid = [](const char* field, const char* why) {
     return MakeError(ErrorCode::kInvalidArgument, why).WithField(field);
   };
-  if (!(inscribed_radius >= 0.0) || !std::isfinite(inscribed_radius)) return invalid("inscribed_radius", "must be >= 0");
+  if (!(inscribed_radius >= 0.0) || !std::isfinite(inscribed_radius)) {
+    return invalid("inscribed_radius", "must be >= 0");
+  }
   if (!(inflation_radius >= inscribed_radius) || !std::isfinite(inflation_radius)) {
     return invalid("inflation_radius", "must be finite and >= inscribed_radius");
   }

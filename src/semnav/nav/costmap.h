@@ -74,7 +74,9 @@ class Costmap {
   // A cell the robot's centre may occupy: inside the map and cheaper than inscribed.
   bool IsTraversable(const CellIndex& c) const { return Cost(c) < kInscribedCost; }
   bool IsUnknown(const CellIndex& c) const { return Contains(c) && unknown_[Index(c)] != 0; }
-  bool IsKnownFree(const CellIndex& c) const { return Contains(c) && unknown_[Index(c)] == 0 && Cost(c) != kLethalCost; }
+  bool IsKnownFree(const CellIndex& c) const {
+    return Contains(c) && unknown_[Index(c)] == 0 && Cost(c) != kLethalCost;
+  }
   // Distance (m) from the cell centre to the nearest occupied cell of the grid (unknown cells count
   // as occupied under kLethal); +inf when there is none; 0 outside the map.
   double DistanceToObstacle(const CellIndex& c) const {

@@ -82,7 +82,9 @@ Status GoalSearchOptions::Validate() const {
   };
   if (!(safety_distance >= 0.0) || !std::isfinite(safety_distance)) return invalid("safety_distance", "must be >= 0");
   if (!(step >= 0.0) || !std::isfinite(step)) return invalid("step", "must be >= 0");
-  if (!(max_axis_distance > 0.0) || !std::isfinite(max_axis_distance)) return invalid("max_axis_distance", "must be > 0");
+  if (!(max_axis_distance > 0.0) || !std::isfinite(max_axis_distance)) {
+    return invalid("max_axis_distance", "must be > 0");
+  }
   if (!(max_ring_radius >= 0.0) || !std::isfinite(max_ring_radius)) return invalid("max_ring_radius", "must be >= 0");
   return Status::Ok();
 }

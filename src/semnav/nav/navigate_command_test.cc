@@ -53,8 +53,8 @@ class NavigateCommand : public ::testing::Test {
   }
   fs::path bundle() const { return dir_.path() / "bundle"; }
   ::semnav::testing::CommandResult Navigate(const std::string& args) {
-    return ::semnav::testing::RunCommand(::semnav::testing::CliPath().string() + " navigate " + bundle().string() + " " +
-                                         args + " 2>&1");
+    return ::semnav::testing::RunCommand(::semnav::testing::CliPath().string() + " navigate " + bundle().string() +
+                                         " " + args + " 2>&1");
   }
   ::semnav::testing::TemporaryDirectory dir_;
   std::unique_ptr<grid::OccupancyGrid> grid_;

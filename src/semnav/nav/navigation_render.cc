@@ -19,7 +19,8 @@ struct Canvas {
   // World point -> pixel (y flipped: north up), below the caption band.
   cv::Point Px(const Eigen::Vector2d& p) const {
     const Eigen::Vector2d c = (p - grid->origin()) / grid->resolution() * scale;
-    return {static_cast<int>(std::lround(c.x())), kCaptionHeight + grid->height() * scale - static_cast<int>(std::lround(c.y()))};
+    return {static_cast<int>(std::lround(c.x())),
+            kCaptionHeight + grid->height() * scale - static_cast<int>(std::lround(c.y()))};
   }
 };
 
@@ -52,7 +53,8 @@ void DrawObject(Canvas& canvas, const MappedObject& o, bool highlighted) {
 
 void DrawPose(Canvas& canvas, const Pose2& pose, const cv::Scalar& color, const char* label) {
   const cv::Point p = canvas.Px(pose.translation());
-  const cv::Point tip = canvas.Px(pose.translation() + 0.5 * Eigen::Vector2d(std::cos(pose.theta()), std::sin(pose.theta())));
+  const cv::Point tip =
+      canvas.Px(pose.translation() + 0.5 * Eigen::Vector2d(std::cos(pose.theta()), std::sin(pose.theta())));
   cv::circle(canvas.image, p, 7, color, cv::FILLED, cv::LINE_AA);
   cv::arrowedLine(canvas.image, p, tip, color, 2, cv::LINE_AA, 0, 0.3);
   cv::putText(canvas.image, label, p + cv::Point(9, 14), cv::FONT_HERSHEY_SIMPLEX, 0.5, color, 1, cv::LINE_AA);
@@ -62,7 +64,8 @@ void DrawScaleBar(Canvas& canvas) {
   const int one_metre = static_cast<int>(std::lround(canvas.scale / canvas.grid->resolution()));
   const cv::Point a(10, canvas.image.rows - 12), b(10 + one_metre, canvas.image.rows - 12);
   cv::line(canvas.image, a, b, cv::Scalar(0, 0, 0), 3);
-  cv::putText(canvas.image, "1 m", b + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(canvas.image, "1 m", b + cv::Point(6, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
 }
 
 }  // namespace
@@ -71,8 +74,8 @@ cv::Mat RenderNavigation(const SemanticMap& map, const NavigationResult* result,
   Canvas canvas;
   canvas.grid = &map.grid;
   canvas.scale = std::max(1, target_width / std::max(1, map.grid.width()));
-  canvas.image = cv::Mat(kCaptionHeight + map.grid.height() * canvas.scale, std::max(map.grid.width() * canvas.scale, 400),
-                         CV_8UC3, cv::Scalar(255, 255, 255));
+  canvas.image = cv::Mat(kCaptionHeight + map.grid.height() * canvas.scale,
+                         std::max(map.grid.width() * canvas.scale, 400), CV_8UC3, cv::Scalar(255, 255, 255));
   DrawGrid(canvas);
   for (const MappedObject& o : map.objects) {
     DrawObject(canvas, o, result && !result->target.is_room && o.id == result->target.id);
@@ -80,10 +83,10 @@ cv::Mat RenderNavigation(const SemanticMap& map, const NavigationResult* result,
   for (const DoorPlate& plate : map.door_plates) {
     const cv::Point p = canvas.Px(plate.position.head<2>());
     const bool chosen = result && result->target.is_room && result->target.room == plate.number;
-    cv::rectangle(canvas.image, p - cv::Point(4, 4), p + cv::Point(4, 4), chosen ? cv::Scalar(0, 0, 255) : cv::Scalar(160, 0, 160),
-                  cv::FILLED);
-    cv::putText(canvas.image, plate.number, p + cv::Point(6, -4), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(160, 0, 160), 1,
-                cv::LINE_AA);
+    cv::rectangle(canvas.image, p - cv::Point(4, 4), p + cv::Point(4, 4),
+                  chosen ? cv::Scalar(0, 0, 255) : cv::Scalar(160, 0, 160), cv::FILLED);
+    cv::putText(canvas.image, plate.number, p + cv::Point(6, -4), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(160, 0, 160), 1, cv::LINE_AA);
   }
   if (result != nullptr) {
     std::vector<cv::Point> path;

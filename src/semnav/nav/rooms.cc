@@ -121,7 +121,8 @@ Result<DoorPlateFusion> FuseDoorPlates(const std::vector<DoorPlateReading>& read
                    [](const DoorPlate& a, const DoorPlate& b) { return a.votes > b.votes; });
   std::vector<DoorPlate> unique;
   for (const DoorPlate& p : fusion.plates) {
-    const bool seen = std::any_of(unique.begin(), unique.end(), [&](const DoorPlate& u) { return u.number == p.number; });
+    const bool seen =
+        std::any_of(unique.begin(), unique.end(), [&](const DoorPlate& u) { return u.number == p.number; });
     if (seen) fusion.rejected.push_back({p.number, p.position, "another plate with more votes reads " + p.number});
     else unique.push_back(p);
   }

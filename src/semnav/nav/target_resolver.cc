@@ -92,8 +92,9 @@ Result<Objects> InRoom(const Objects& candidates, const SemanticMap& map, const 
     else elsewhere.push_back(r.empty() ? "outside the rooms" : "in " + r);
   }
   if (kept.empty()) {
-    return MakeError(ErrorCode::kNotFound, fmt::format("no {} in room {} (the map's are: {})",
-                                                       candidates.front()->class_name, room, fmt::join(elsewhere, ", ")));
+    return MakeError(ErrorCode::kNotFound,
+                     fmt::format("no {} in room {} (the map's are: {})", candidates.front()->class_name, room,
+                                 fmt::join(elsewhere, ", ")));
   }
   return kept;
 }
@@ -130,23 +131,26 @@ Result<ResolvedTarget> ResolveObject(const ParsedCommand& command, const Semanti
     else failures.push_back(fmt::format("{}: {}", Label(*c), r.error().message));
   }
   if (reached.empty()) {
-    return MakeError(ErrorCode::kGoalUnreachable, fmt::format("no {}{} can be reached: {}", command.class_name, narrowed,
-                                                              fmt::join(failures, "; ")));
+    return MakeError(ErrorCode::kGoalUnreachable, fmt::format("no {}{} can be reached: {}", command.class_name,
+                                                              narrowed, fmt::join(failures, "; ")));
   }
-  std::stable_sort(reached.begin(), reached.end(), [](const auto& a, const auto& b) { return a.second.cost < b.second.cost; });
+  std::stable_sort(reached.begin(), reached.end(),
+                   [](const auto& a, const auto& b) { return a.second.cost < b.second.cost; });
   const auto& [best, goal] = reached.front();
   ResolvedTarget target{false, best->id, best->class_name, "", best->position, goal.goal, goal.cost, ""};
   std::string why;
-  if (all == 1) why = fmt::format("the only {} in the map", best->class_name);
-  else if (candidates.size() == 1) why = fmt::format("the only one of {} {}{}", all, PluralOf(best->class_name), narrowed);
-  else {
+  if (all == 1) {
+    why = fmt::format("the only {} in the map", best->class_name);
+  } else if (candidates.size() == 1) {
+    why = fmt::format("the only one of {} {}{}", all, PluralOf(best->class_name), narrowed);
+  } else {
     std::vector<std::string> others;
     for (std::size_t i = 1; i < reached.size(); ++i) {
       others.push_back(fmt::format("{} {:.1f} m", reached[i].first->id, reached[i].second.cost));
     }
     for (const std::string& f : failures) others.push_back(f);
-    why = fmt::format("the nearest by path of {} {}{} ({:.1f} m; others: {})", candidates.size(), PluralOf(best->class_name),
-                      narrowed, goal.cost, fmt::join(others, ", "));
+    why = fmt::format("the nearest by path of {} {}{} ({:.1f} m; others: {})", candidates.size(),
+                      PluralOf(best->class_name), narrowed, goal.cost, fmt::join(others, ", "));
   }
   target.reason = fmt::format("{}: {}; goal {:.2f} m from it ({})", Label(*best), why, goal.goal.distance_to_object,
                               goal.goal.method);
@@ -174,10 +178,11 @@ Result<ResolvedTarget> ResolveRoom(const ParsedCommand& command, const SemanticM
   }
   const RoomEntry* room = map.rooms.Find(command.room);
   if (room == nullptr || room->polygon.empty()) {
-    return MakeError(ErrorCode::kNotFound,
-                     fmt::format("room {}: no door plate was read for it and the map has no outline of it (rooms in the "
-                                 "table: {})",
-                                 command.room, RoomList(map)));
+    return MakeError(
+        ErrorCode::kNotFound,
+        fmt::format("room {}: no door plate was read for it and the map has no outline of it (rooms in the "
+                    "table: {})",
+                    command.room, RoomList(map)));
   }
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& p : room->polygon) centroid += p / static_cast<double>(room->polygon.size());
@@ -203,7 +208,9 @@ Status TargetResolverOptions::Validate() const {
   if (!(support_height_tolerance >= 0.0)) {
     return MakeError(ErrorCode::kInvalidArgument, "must be >= 0").WithField("support_height_tolerance");
   }
-  if (!(support_margin >= 0.0)) return MakeError(ErrorCode::kInvalidArgument, "must be >= 0").WithField("support_margin");
+  if (!(support_margin >= 0.0)) {
+    return MakeError(ErrorCode::kInvalidArgument, "must be >= 0").WithField("support_margin");
+  }
   return Status::Ok();
 }
 

@@ -33,8 +33,8 @@ struct NanoDetLevel {
 
 Result<std::vector<Candidate>> DecodeNanoDet(const Tensors& outputs, const DecodeParams& p) {
   const int bins = p.dfl_bins;
-  const std::string expected =
-      fmt::format("per stride a class map [N, C] and a box map [N, {}] (strides {})", 4 * bins, fmt::join(p.strides, ", "));
+  const std::string expected = fmt::format("per stride a class map [N, C] and a box map [N, {}] (strides {})", 4 * bins,
+                                           fmt::join(p.strides, ", "));
   if (outputs.size() != 2 * p.strides.size()) return internal::ShapeError("nanodet", expected, outputs);
   // Match outputs by shape: 4 * bins columns = box map, else class map; rows give the stride.
   std::map<int, NanoDetLevel> by_rows;
@@ -154,7 +154,8 @@ Result<std::vector<Candidate>> DecodeYoloV8(const Tensors& outputs, const Decode
     return DecodeYoloV8Decoded(outputs[0], p);
   }
   const std::string expected = fmt::format(
-      "the raw head of a graph cut before decoding: per level [1, {} + C, H/s, W/s] (or [1, {}, h, w] and [1, C, h, w])",
+      "the raw head of a graph cut before decoding: per level [1, {} + C, H/s, W/s] (or [1, {}, h, w] and [1, C, h, "
+      "w])",
       4 * bins, 4 * bins);
   std::map<int, V8Level> levels;  // by grid height
   for (const cv::Mat& t : outputs) {

@@ -63,7 +63,9 @@ Result<std::vector<Candidate>> DecodeYoloFastestV2(const Tensors& outputs, const
   }
   const int A = static_cast<int>(p.anchors[0].size());
   int expected_rows = 0;
-  for (int s : p.strides) expected_rows += internal::GridCells(p.input_width, s) * internal::GridCells(p.input_height, s);
+  for (int s : p.strides) {
+    expected_rows += internal::GridCells(p.input_width, s) * internal::GridCells(p.input_height, s);
+  }
   cv::Mat rows;
   if (outputs.size() != 1 || !internal::AsRows(outputs[0], &rows) || rows.rows != expected_rows || rows.cols <= 5 * A) {
     return internal::ShapeError("yolo-fastestv2", fmt::format("one [{}, {} + C]", expected_rows, 5 * A), outputs);

@@ -232,7 +232,8 @@ TEST(DecodersTest, YoloV10RowsAreCornersScoreAndClass) {
 }
 
 TEST(DecoderRegistryTest, EveryLayoutIsRegisteredWithItsDefaults) {
-  for (const char* name : {"darknet", "yolox", "nanodet", "fastestdet", "yolo-fastestv2", "yolov5", "yolov8", "yolov10"}) {
+  for (const char* name :
+       {"darknet", "yolox", "nanodet", "fastestdet", "yolo-fastestv2", "yolov5", "yolov8", "yolov10"}) {
     const LayoutInfo* layout = FindLayout(name);
     ASSERT_NE(layout, nullptr) << name;
     EXPECT_NE(layout->decode, nullptr);

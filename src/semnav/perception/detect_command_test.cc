@@ -47,7 +47,9 @@ TEST(DetectCommandTest, OneImageWritesJsonAndAnnotatedImage) {
     if (d["class"] == "tv") tv = d["class_id"] == 62 && d["box"].size() == 4;
   }
   EXPECT_TRUE(tv) << j.dump();
-  for (const char* stage : {"preprocess", "inference", "postprocess", "total"}) EXPECT_TRUE(j["timing_ms"].contains(stage));
+  for (const char* stage : {"preprocess", "inference", "postprocess", "total"}) {
+    EXPECT_TRUE(j["timing_ms"].contains(stage));
+  }
   const cv::Mat annotated = cv::imread((dir.path() / "a.png").string());
   EXPECT_EQ(annotated.cols, 500);
   EXPECT_EQ(annotated.rows, 375);
@@ -96,9 +98,10 @@ TEST(DetectCommandTest, BadInputsExitTwoWithOneLineAndWriteNothing) {
   ExpectOneLineError(RunCommand(card("missing.yaml", "layout: darknet\n" + cfg + "model: gone.weights\n")),
                      "gone.weights: file not found");
   ExpectOneLineError(
-      RunCommand(card("mismatch.yaml", "layout: darknet\n" + cfg + "model: " +
-                                           (shared / "models" / "yolo-fastest-1.1-body" / "yolo-fastest-1.1_body.weights")
-                                               .string() + "\n")),
+      RunCommand(card("mismatch.yaml",
+                      "layout: darknet\n" + cfg + "model: " +
+                          (shared / "models" / "yolo-fastest-1.1-body" / "yolo-fastest-1.1_body.weights").string() +
+                          "\n")),
       "weights do not match the cfg");
   ExpectOneLineError(RunCommand(card("typo.yaml", "layout: darknet\nmodle: x\n")), "modle: unknown key in model card");
   // Usage errors exit 1.

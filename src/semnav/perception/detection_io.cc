@@ -52,8 +52,9 @@ void DrawDetections(cv::Mat& image, const std::vector<msg::Detection2D>& detecti
   for (auto it = detections.rbegin(); it != detections.rend(); ++it) {
     const msg::Detection2D& d = *it;
     const cv::Scalar colour = ClassColour(d.class_id);
-    const cv::Rect box(cv::Point(static_cast<int>(std::lround(d.bbox.min_x())), static_cast<int>(std::lround(d.bbox.min_y()))),
-                       cv::Point(static_cast<int>(std::lround(d.bbox.max_x())), static_cast<int>(std::lround(d.bbox.max_y()))));
+    const cv::Rect box(
+        cv::Point(static_cast<int>(std::lround(d.bbox.min_x())), static_cast<int>(std::lround(d.bbox.min_y()))),
+        cv::Point(static_cast<int>(std::lround(d.bbox.max_x())), static_cast<int>(std::lround(d.bbox.max_y()))));
     cv::rectangle(image, box, colour, thickness, cv::LINE_AA);
     const std::string label = fmt::format("{} {:.2f}", d.class_name, d.score);
     int baseline = 0;

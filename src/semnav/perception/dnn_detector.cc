@@ -27,7 +27,9 @@ double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 
 Status RequireFile(const fs::path& path, const fs::path& card, const char* field) {
   if (path.empty()) {
-    return MakeError(ErrorCode::kInvalidArgument, "missing (this layout needs it)").WithFile(card.string()).WithField(field);
+    return MakeError(ErrorCode::kInvalidArgument, "missing (this layout needs it)")
+        .WithFile(card.string())
+        .WithField(field);
   }
   if (!fs::is_regular_file(path)) return MakeError(ErrorCode::kNotFound, "file not found").WithFile(path.string());
   return Status::Ok();

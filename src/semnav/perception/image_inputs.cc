@@ -29,7 +29,9 @@ Result<std::vector<ImageInput>> ReadTumList(const fs::path& folder) {
     double stamp = 0.0;
     std::string file;
     if (!(fields >> stamp >> file)) {
-      return MakeError(ErrorCode::kParseError, "expected 'timestamp filename'").WithFile(list.string()).WithLine(number);
+      return MakeError(ErrorCode::kParseError, "expected 'timestamp filename'")
+          .WithFile(list.string())
+          .WithLine(number);
     }
     inputs.push_back({folder / file, Time::FromSeconds(stamp)});
   }
@@ -51,7 +53,8 @@ Result<cv::Mat> ReadImage(const fs::path& path) {
   }
   if (null >= 0) ::close(null);
   if (image.empty()) {
-    return MakeError(ErrorCode::kParseError, "cannot read image (missing, corrupt or not an image)").WithFile(path.string());
+    return MakeError(ErrorCode::kParseError, "cannot read image (missing, corrupt or not an image)")
+        .WithFile(path.string());
   }
   return image;
 }
@@ -68,7 +71,9 @@ bool IsImageFile(const fs::path& path) {
 Result<std::vector<ImageInput>> ListImageInputs(const fs::path& input) {
   std::error_code ec;
   if (fs::is_regular_file(input, ec)) return std::vector<ImageInput>{{input, std::nullopt}};
-  if (!fs::is_directory(input, ec)) return MakeError(ErrorCode::kNotFound, "no such image or folder").WithFile(input.string());
+  if (!fs::is_directory(input, ec)) {
+    return MakeError(ErrorCode::kNotFound, "no such image or folder").WithFile(input.string());
+  }
   if (fs::is_regular_file(input / "rgb.txt", ec)) return ReadTumList(input);
   std::vector<ImageInput> inputs;
   for (const auto& entry : fs::directory_iterator(input, ec)) {

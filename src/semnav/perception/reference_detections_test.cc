@@ -39,8 +39,9 @@ void CompareFrame(const std::vector<Reference>& expected, const std::vector<msg:
       const auto& d = got[i];
       // The reference stores x, y, w, h rounded to whole pixels; round ours the same way, or a
       // 11x24 px bottle could miss IoU 0.9 on rounding alone.
-      const cv::Rect2f box(std::round(static_cast<float>(d.bbox.min_x())), std::round(static_cast<float>(d.bbox.min_y())),
-                           std::round(static_cast<float>(d.bbox.size_x)), std::round(static_cast<float>(d.bbox.size_y)));
+      const cv::Rect2f box(
+          std::round(static_cast<float>(d.bbox.min_x())), std::round(static_cast<float>(d.bbox.min_y())),
+          std::round(static_cast<float>(d.bbox.size_x)), std::round(static_cast<float>(d.bbox.size_y)));
       if (!used[i] && d.class_name == r.name && IntersectionOverUnion(box, r.box) >= kMinIou &&
           std::abs(static_cast<float>(d.score) - r.score) <= kScoreTolerance) {
         match = static_cast<int>(i);

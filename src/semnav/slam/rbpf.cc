@@ -79,7 +79,8 @@ struct Rbpf::Impl {
   int best = 0;
 
   // Sum over the (skipped) beams of log f at pose, f from the map's field (floor at 1/255).
-  double LogLikelihood(const internal::TiledMap& map, const std::vector<Eigen::Vector2d>& points, const Pose2& pose) const {
+  double LogLikelihood(const internal::TiledMap& map, const std::vector<Eigen::Vector2d>& points,
+                       const Pose2& pose) const {
     return map.SumOverField(points, pose, log_field) / options.likelihood_gain;
   }
   // log p(x | x_{t-1}, u) up to a constant shared by all particles: a Gaussian on x relative to the
@@ -244,7 +245,9 @@ void Rbpf::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
     return;
   }
   const Pose2 since = m.last_update_odometry.between(odometry);
-  if (since.translation().norm() < m.options.linear_update && std::abs(since.theta()) < m.options.angular_update) return;
+  if (since.translation().norm() < m.options.linear_update && std::abs(since.theta()) < m.options.angular_update) {
+    return;
+  }
   std::vector<Eigen::Vector2d> points = ScanPoints(scan, m.options.max_range);
   std::vector<Eigen::Vector2d> sparse;
   for (std::size_t i = 0; i < points.size(); i += static_cast<std::size_t>(m.options.likelihood_skip)) {
@@ -286,7 +289,8 @@ std::vector<Pose2> Rbpf::Trajectory() const {
     while (k + 1 < steps.size() && steps[k + 1]->scan <= j) ++k;
     const TrajectoryStep& s = *steps[k];
     // Scans between filter updates: the update's pose carried by the raw odometry increment.
-    poses.push_back(s.pose * m.odometry[static_cast<std::size_t>(s.scan)].between(m.odometry[static_cast<std::size_t>(j)]));
+    poses.push_back(s.pose *
+                    m.odometry[static_cast<std::size_t>(s.scan)].between(m.odometry[static_cast<std::size_t>(j)]));
   }
   return poses;
 }

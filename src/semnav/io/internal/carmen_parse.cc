@@ -42,7 +42,8 @@ bool TailLooksIntact(const Tokens& t) {
 }
 
 // Explains a field-count mismatch of a line whose beam count says `beams` (expected `expected` fields).
-[[noreturn]] void ThrowCountMismatch(const Tokens& t, std::int64_t beams, std::size_t expected, const CarmenLineContext& c) {
+[[noreturn]] void ThrowCountMismatch(const Tokens& t, std::int64_t beams, std::size_t expected,
+                                     const CarmenLineContext& c) {
   const std::string_view tag = t[0];
   const auto ranges_on_line = static_cast<std::int64_t>(t.size()) - static_cast<std::int64_t>(expected - beams);
   if (TailLooksIntact(t) && ranges_on_line >= 0) {
@@ -170,7 +171,8 @@ void ParseFlaserLine(const Tokens& t, const CarmenLineContext& c, CarmenRecord* 
 void ParseRobotLaserLine(const Tokens& t, bool with_pose, const CarmenLineContext& c, CarmenRecord* r) {
   const std::string_view tag = t[0];
   if (t.size() < 9) {
-    ThrowParseError(c.where, std::string(tag), fmt::format("truncated line: {} fields, the header alone has 9", t.size()));
+    ThrowParseError(c.where, std::string(tag),
+                    fmt::format("truncated line: {} fields, the header alone has 9", t.size()));
   }
   ParseInt(t[1], c.where, Field(tag, "laser_type"));
   const double start_angle = ParseFinite(t[2], c, tag, "start_angle");

@@ -82,7 +82,9 @@ cv::Mat DecodePgm(std::string_view bytes, const std::string& file) {
   const int height = cursor.ReadNumber("height");
   const int maxval = cursor.ReadNumber("maxval");
   if (width <= 0 || height <= 0) cursor.Fail(fmt::format("image size {} x {} must be positive", width, height));
-  if (maxval <= 0 || maxval > 255) cursor.Fail(fmt::format("maxval {} is not in 1..255 (16-bit PGM unsupported)", maxval));
+  if (maxval <= 0 || maxval > 255) {
+    cursor.Fail(fmt::format("maxval {} is not in 1..255 (16-bit PGM unsupported)", maxval));
+  }
   cursor.EndHeader();
   const std::size_t expected = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   const std::size_t available = bytes.size() - cursor.pos();

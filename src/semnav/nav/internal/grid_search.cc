@@ -43,7 +43,9 @@ SearchResult GridSearch(const Costmap& costmap, std::size_t start, std::optional
   const double r = costmap.resolution();
   const double diagonal = std::numbers::sqrt2 * r;
   const CellIndex goal_cell = goal ? costmap.CellOf(*goal) : CellIndex{};
-  auto heuristic = [&](int x, int y) { return use_heuristic && goal ? Octile(x - goal_cell.x, y - goal_cell.y, r) : 0.0; };
+  auto heuristic = [&](int x, int y) {
+    return use_heuristic && goal ? Octile(x - goal_cell.x, y - goal_cell.y, r) : 0.0;
+  };
   auto traversable = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < width && y < height &&
            costs[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] <
@@ -75,7 +77,8 @@ SearchResult GridSearch(const Costmap& costmap, std::size_t start, std::optional
       if (!traversable(nx, ny)) continue;
       // No corner cutting: a diagonal step needs both cells beside it traversable.
       if (k >= 4 && (!traversable(nx, y) || !traversable(x, ny))) continue;
-      const std::size_t j = static_cast<std::size_t>(ny) * static_cast<std::size_t>(width) + static_cast<std::size_t>(nx);
+      const std::size_t j =
+          static_cast<std::size_t>(ny) * static_cast<std::size_t>(width) + static_cast<std::size_t>(nx);
       if (closed[j]) continue;
       const double g = top.g + StepCost(k >= 4 ? diagonal : r, costs[i], costs[j], cost_weight);
       if (g < result.cost[j]) {
@@ -90,7 +93,8 @@ SearchResult GridSearch(const Costmap& costmap, std::size_t start, std::optional
 
 std::vector<CellIndex> TracePath(const Costmap& costmap, const SearchResult& result, std::size_t target) {
   std::vector<CellIndex> cells;
-  for (std::int32_t i = static_cast<std::int32_t>(target); i != kNoParent; i = result.parent[static_cast<std::size_t>(i)]) {
+  for (std::int32_t i = static_cast<std::int32_t>(target); i != kNoParent;
+       i = result.parent[static_cast<std::size_t>(i)]) {
     cells.push_back(costmap.CellOf(static_cast<std::size_t>(i)));
   }
   std::reverse(cells.begin(), cells.end());

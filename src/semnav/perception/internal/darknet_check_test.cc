@@ -105,7 +105,8 @@ TEST(LoadErrorsTest, ScanFindsOperatorNamesInOnnxBytes) {
 }
 
 TEST(LoadErrorsTest, EachDocumentedLimitGetsItsAdvice) {
-  const std::string cv = "OpenCV(4.6.0) onnx_importer.cpp:1: error: (-2:Unspecified error) Blob x not found in function 'f'";
+  const std::string cv =
+      "OpenCV(4.6.0) onnx_importer.cpp:1: error: (-2:Unspecified error) Blob x not found in function 'f'";
   OnnxOperators qdq;
   qdq.quantize_dequantize = true;
   EXPECT_NE(ExplainLoadFailure("nanodet", qdq, cv, "m.onnx").message.find("QOperator"), std::string::npos);

@@ -48,7 +48,8 @@ double TiledMap::SumOverField(const std::vector<Eigen::Vector2d>& points, const 
       key = k;
       cached = true;
     }
-    const std::uint8_t v = tile == nullptr ? 0 : tile->field[static_cast<std::size_t>(Mod(cell.y) * kTileSize + Mod(cell.x))];
+    const std::uint8_t v =
+        tile == nullptr ? 0 : tile->field[static_cast<std::size_t>(Mod(cell.y) * kTileSize + Mod(cell.x))];
     sum += table[v];
   }
   return sum;
@@ -120,7 +121,8 @@ void TiledMap::InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
   }
   const auto mark = [&](const CellIndex& c) -> std::uint8_t* {
     if (c.x < low.x || c.x > high.x || c.y < low.y || c.y > high.y) return nullptr;
-    return &marks[static_cast<std::size_t>(c.y - low.y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x - low.x)];
+    return &marks[static_cast<std::size_t>(c.y - low.y) * static_cast<std::size_t>(width) +
+                  static_cast<std::size_t>(c.x - low.x)];
   };
   for (const CellIndex& c : hit_cells) {
     std::uint8_t* m = mark(c);
@@ -162,7 +164,8 @@ grid::OccupancyGrid TiledMap::ToGrid() const {
     const int ty = static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff));
     for (int i = 0; i < kTileSize * kTileSize; ++i) {
       if (!tile->known[static_cast<std::size_t>(i)]) continue;
-      const Eigen::Vector2d centre(((tx << kTileBits) + (i % kTileSize) + 0.5) * r, ((ty << kTileBits) + (i / kTileSize) + 0.5) * r);
+      const Eigen::Vector2d centre(((tx << kTileBits) + (i % kTileSize) + 0.5) * r,
+                                   ((ty << kTileBits) + (i / kTileSize) + 0.5) * r);
       out.SetLogOdds(out.WorldToCell(centre), tile->log_odds[static_cast<std::size_t>(i)]);
     }
   }
