@@ -17,8 +17,8 @@
 //   | 1    | binary, cell-centred (before 7e612e4) | 0.125 / 11.1      | 0.146 / 12.3        | 0.146 / 12.3    |
 //   | 1    | x P(occupied), cell-centred         | 0.117 (+0.001) / 10.9 | 0.123 (+0.008) / 11.7 | 0.122 / 11.7 |
 //   | 1    | x P(occupied), sub-cell (default)   | 0.104 (-0.003) / 8.5  | 0.111 (+0.001) / 8.9  | 0.112 / 9.0  |
-//   | 2    | cell-centred / sub-cell             | 0.120 / 0.114 deg, 11.1 / 7.9 mm | 0.129 / 0.115, 11.4 / 8.4 | 0.128 / 0.115 |
-//   | 3    | cell-centred / sub-cell             | 0.112 / 0.103 deg, 11.6 / 7.7 mm | 0.120 / 0.110, 11.8 / 8.5 | 0.120 / 0.109 |
+//   | 2    | cell-centred / sub-cell  | 0.120 / 0.114 deg, 11.1 / 7.9 mm | 0.129 / 0.115, 11.4 / 8.4 | 0.128 / 0.115 |
+//   | 3    | cell-centred / sub-cell  | 0.112 / 0.103 deg, 11.6 / 7.7 mm | 0.120 / 0.110, 11.8 / 8.5 | 0.120 / 0.109 |
 // (The cell-centred rows moved by < 0.006 deg from the figures before the fields grew a kernel-radius
 // margin beyond the grid.) 100 iterations change nothing: the 20-iteration budget is not what limits
 // the front end, the field is. Sub-cell kernels (internal/submap.h) cut the translation error by a
@@ -146,7 +146,9 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) seeds.push_back(std::strtoull(argv[i], nullptr, 10));
   if (seeds.empty()) seeds = {1, 2, 3};
   fmt::print("Front-end registration error on the simulator's built-in route (submap of the 10 previous scans at true poses)\n\n");
-  fmt::print("| seed | kernels | scans | from truth: deg (signed) | mm | iterations | from offset: deg (signed) | mm | iterations | offset, 100 it.: deg (signed) | mm | iterations |\n");
+  fmt::print(
+      "| seed | kernels | scans | from truth: deg (signed) | mm | iterations | from offset: deg (signed) | mm | "
+      "iterations | offset, 100 it.: deg (signed) | mm | iterations |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::uint64_t seed : seeds) Run(seed);
   return 0;

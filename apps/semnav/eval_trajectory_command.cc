@@ -22,7 +22,8 @@ struct EvalTrajectoryArgs {
 
 std::vector<slam::TimedPose> ReadTimedPoses(const std::string& path) {
   std::vector<slam::TimedPose> poses;
-  for (const auto& p : io::ReadTumTrajectory(path).ValueOrThrow()) poses.push_back({p.stamp.seconds(), p.pose.ToPose2()});
+  for (const auto& p : io::ReadTumTrajectory(path).ValueOrThrow())
+    poses.push_back({p.stamp.seconds(), p.pose.ToPose2()});
   return poses;
 }
 
@@ -63,7 +64,9 @@ SEMNAV_COMMAND(CommandSpec{
     [](CLI::App& command) -> std::function<int()> {
       auto args = std::make_shared<EvalTrajectoryArgs>();
       command.add_option("ESTIMATE", args->estimate, "estimated TUM trajectory (e.g. from semnav slam)")->required();
-      command.add_option("GROUND_TRUTH", args->truth, "ground-truth TUM trajectory (e.g. a simulated dataset's ground_truth/trajectory.txt)")
+      command
+          .add_option("GROUND_TRUTH", args->truth,
+                      "ground-truth TUM trajectory (e.g. a simulated dataset's ground_truth/trajectory.txt)")
           ->required();
       command.add_option("--max-dt", args->max_dt, "pair poses whose stamps differ by at most this (s)")
           ->check(CLI::NonNegativeNumber);

@@ -185,7 +185,8 @@ TEST(Submap, SubCellFieldCentresKernelsOnTheMeanHit) {
     const double p3 = 1.0 - 1.0 / (1.0 + std::exp(3.0 * 0.847));
     for (const double p : {p3, 1.0}) {
       if (p == 1.0) submap.Finish();
-      const std::string where = std::string(sub_cell ? "sub-cell" : "cell-centred") + (p == 1.0 ? ", finished" : ", active");
+      const std::string where =
+          std::string(sub_cell ? "sub-cell" : "cell-centred") + (p == 1.0 ? ", finished" : ", active");
       EXPECT_NEAR(value_at(2.025, 0.025), expected(distances[0], p), 1.5) << where;
       EXPECT_NEAR(value_at(1.975, 0.025), expected(distances[1], p), 1.5) << where;
       EXPECT_NEAR(value_at(2.075, 0.025), expected(distances[2], p), 1.5) << where;

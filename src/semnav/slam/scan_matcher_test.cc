@@ -116,7 +116,9 @@ TEST(FieldPyramid, EachLevelIsTheMaximumOverItsBlock) {
   for (const auto& [w, h] : {std::pair{37, 23}, std::pair{3, 5}, std::pair{1, 1}}) {
     LikelihoodField field(Eigen::Vector2d(-1.0, 2.0), 0.05, w, h);
     for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) field.MutableCell(x, y) = static_cast<std::uint8_t>((x * 73 + y * 151 + x * y * 7) % 256);
+      for (int x = 0; x < w; ++x) {
+        field.MutableCell(x, y) = static_cast<std::uint8_t>((x * 73 + y * 151 + x * y * 7) % 256);
+      }
     }
     const FieldPyramid pyramid(field, 5);
     for (int level = 0; level < 5; ++level) {
@@ -127,7 +129,8 @@ TEST(FieldPyramid, EachLevelIsTheMaximumOverItsBlock) {
           for (int v = y; v < y + size; ++v) {
             for (int u = x; u < x + size; ++u) expected = std::max(expected, static_cast<int>(field.Cell(u, v)));
           }
-          ASSERT_EQ(pyramid.At(level, x, y), expected) << w << "x" << h << " level " << level << " at " << x << "," << y;
+          ASSERT_EQ(pyramid.At(level, x, y), expected)
+              << w << "x" << h << " level " << level << " at " << x << "," << y;
         }
       }
     }

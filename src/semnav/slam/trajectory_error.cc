@@ -57,8 +57,8 @@ Result<TrajectoryErrorReport> EvaluateTrajectory(const std::vector<TimedPose>& e
   TrajectoryErrorReport report;
   std::vector<std::pair<Pose2, Pose2>> pairs;
   for (const TimedPose& e : estimate) {
-    const auto it = std::lower_bound(sorted.begin(), sorted.end(), e.t,
-                                     [](const TimedPose& p, double t) { return p.t < t; });
+    const auto it =
+        std::lower_bound(sorted.begin(), sorted.end(), e.t, [](const TimedPose& p, double t) { return p.t < t; });
     const TimedPose* nearest = nullptr;
     if (it != sorted.end()) nearest = &*it;
     if (it != sorted.begin() && (nearest == nullptr || e.t - std::prev(it)->t < nearest->t - e.t)) {
@@ -72,9 +72,9 @@ Result<TrajectoryErrorReport> EvaluateTrajectory(const std::vector<TimedPose>& e
   }
   report.matched = static_cast<int>(pairs.size());
   if (pairs.size() < 2) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "only " + std::to_string(pairs.size()) + " estimated poses have a ground-truth pose within " +
-                         std::to_string(options.max_time_difference) + " s (need 2)");
+    return MakeError(ErrorCode::kInvalidArgument, "only " + std::to_string(pairs.size()) +
+                                                      " estimated poses have a ground-truth pose within " +
+                                                      std::to_string(options.max_time_difference) + " s (need 2)");
   }
   Score(pairs, Pose2(), &report.translation, &report.translation_rmse, &report.rotation);
   // Dynamic-size matrices: with Matrix2Xd GCC 12 reports a false stringop-overread inside umeyama.

@@ -23,15 +23,15 @@ struct TrajectoryErrorOptions {
 };
 
 struct TrajectoryErrorReport {
-  int matched = 0;    // estimated poses paired with a ground-truth pose
-  int unmatched = 0;  // estimated poses without one
-  MeanStd translation;          // m, |p_est - p_true|
+  int matched = 0;      // estimated poses paired with a ground-truth pose
+  int unmatched = 0;    // estimated poses without one
+  MeanStd translation;  // m, |p_est - p_true|
   double translation_rmse = 0.0;
   MeanStd rotation;             // deg, |wrap(theta_est - theta_true)|
   MeanStd aligned_translation;  // after the rigid fit
   double aligned_translation_rmse = 0.0;
   MeanStd aligned_rotation;
-  Pose2 T_truth_estimate;       // the rigid fit: maps estimated positions onto the true ones
+  Pose2 T_truth_estimate;  // the rigid fit: maps estimated positions onto the true ones
 };
 
 // Fails (kInvalidArgument) with fewer than 2 matched poses.
