@@ -31,7 +31,9 @@ class TimeIndex {
   std::vector<TimedPose> poses_;
 };
 
-MeanStd Stats(const std::vector<double>& values) {
+}  // namespace
+
+MeanStd MeanStd::Of(const std::vector<double>& values) {
   MeanStd s;
   if (values.empty()) return s;
   double sum = 0.0;
@@ -42,8 +44,6 @@ MeanStd Stats(const std::vector<double>& values) {
   s.stddev = std::sqrt(var / static_cast<double>(values.size()));
   return s;
 }
-
-}  // namespace
 
 Result<std::vector<Relation>> ReadRelations(const std::filesystem::path& path) {
   auto rows = io::ReadNumericTable(path, 8, "t1 t2 dx dy dz droll dpitch dyaw");
@@ -96,10 +96,10 @@ Result<RelationsReport> EvaluateRelations(const std::vector<TimedPose>& trajecto
     report.max_translation = std::max(report.max_translation, e_t);
   }
   report.relations = static_cast<int>(relations.size());
-  report.translation = Stats(et);
-  report.translation_squared = Stats(et2);
-  report.rotation = Stats(er);
-  report.rotation_squared = Stats(er2);
+  report.translation = MeanStd::Of(et);
+  report.translation_squared = MeanStd::Of(et2);
+  report.rotation = MeanStd::Of(er);
+  report.rotation_squared = MeanStd::Of(er2);
   return report;
 }
 

@@ -34,7 +34,9 @@ struct RelationsMetricOptions {
 
 struct MeanStd {
   double mean = 0.0;
-  double stddev = 0.0;
+  double stddev = 0.0;  // population standard deviation (the benchmark's convention)
+  // Mean and standard deviation of `values`; zeros when empty.
+  static MeanStd Of(const std::vector<double>& values);
 };
 
 struct RelationsReport {

@@ -7,18 +7,6 @@
 namespace semnav::slam {
 namespace {
 
-MeanStd Summarize(const std::vector<double>& values) {
-  MeanStd s;
-  if (values.empty()) return s;
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.mean = sum / static_cast<double>(values.size());
-  double var = 0.0;
-  for (double v : values) var += (v - s.mean) * (v - s.mean);
-  s.stddev = std::sqrt(var / static_cast<double>(values.size()));
-  return s;
-}
-
 double Rms(const std::vector<double>& values) {
   double sum = 0.0;
   for (double v : values) sum += v * v;
@@ -34,9 +22,9 @@ void Score(const std::vector<std::pair<Pose2, Pose2>>& pairs, const Pose2& T, Me
     t.push_back((mapped.translation() - truth.translation()).norm());
     r.push_back(std::abs(RadToDeg(WrapAngle(mapped.theta() - truth.theta()))));
   }
-  *translation = Summarize(t);
+  *translation = MeanStd::Of(t);
   *rmse = Rms(t);
-  *rotation = Summarize(r);
+  *rotation = MeanStd::Of(r);
 }
 
 }  // namespace
