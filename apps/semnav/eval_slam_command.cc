@@ -9,7 +9,6 @@
 
 #include "command.h"
 #include "semnav/io/carmen_log.h"
-#include "semnav/io/tum_trajectory.h"
 #include "semnav/slam/relations_metric.h"
 
 namespace semnav::cli {
@@ -35,10 +34,7 @@ std::vector<slam::TimedPose> LogOdometry(const std::string& path) {
 }
 
 int Run(const Args& args) {
-  const auto stamped = io::ReadTumTrajectory(args.trajectory).ValueOrThrow();
-  std::vector<slam::TimedPose> trajectory;
-  trajectory.reserve(stamped.size());
-  for (const auto& p : stamped) trajectory.push_back({p.stamp.seconds(), p.pose.ToPose2()});
+  const std::vector<slam::TimedPose> trajectory = slam::ReadTimedTrajectory(args.trajectory).ValueOrThrow();
   const auto relations = slam::ReadRelations(args.relations).ValueOrThrow();
   const std::vector<slam::TimedPose> odometry = args.log.empty() ? std::vector<slam::TimedPose>{} : LogOdometry(args.log);
   auto report = slam::EvaluateRelations(trajectory, relations, odometry);

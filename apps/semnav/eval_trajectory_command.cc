@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "semnav/io/tum_trajectory.h"
 #include "semnav/slam/trajectory_error.h"
 
 namespace semnav::cli {
@@ -20,17 +19,11 @@ struct EvalTrajectoryArgs {
   bool json = false;
 };
 
-std::vector<slam::TimedPose> ReadTimedPoses(const std::string& path) {
-  std::vector<slam::TimedPose> poses;
-  for (const auto& p : io::ReadTumTrajectory(path).ValueOrThrow())
-    poses.push_back({p.stamp.seconds(), p.pose.ToPose2()});
-  return poses;
-}
-
 int RunEvalTrajectory(const EvalTrajectoryArgs& args) {
   slam::TrajectoryErrorOptions options;
   options.max_time_difference = args.max_dt;
-  auto report = slam::EvaluateTrajectory(ReadTimedPoses(args.estimate), ReadTimedPoses(args.truth), options);
+  auto report = slam::EvaluateTrajectory(slam::ReadTimedTrajectory(args.estimate).ValueOrThrow(),
+                                         slam::ReadTimedTrajectory(args.truth).ValueOrThrow(), options);
   if (!report.ok()) throw SemnavError(Error(report.error()).WithFile(args.estimate));
   const slam::TrajectoryErrorReport& r = *report;
   const Pose2& fit = r.T_truth_estimate;

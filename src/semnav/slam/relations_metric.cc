@@ -7,6 +7,7 @@
 #include <string>
 
 #include "semnav/io/numeric_table.h"
+#include "semnav/io/tum_trajectory.h"
 
 namespace semnav::slam {
 namespace {
@@ -43,6 +44,15 @@ MeanStd MeanStd::Of(const std::vector<double>& values) {
   for (double v : values) var += (v - s.mean) * (v - s.mean);
   s.stddev = std::sqrt(var / static_cast<double>(values.size()));
   return s;
+}
+
+Result<std::vector<TimedPose>> ReadTimedTrajectory(const std::filesystem::path& path) {
+  auto stamped = io::ReadTumTrajectory(path);
+  if (!stamped.ok()) return stamped.error();
+  std::vector<TimedPose> poses;
+  poses.reserve(stamped->size());
+  for (const auto& p : *stamped) poses.push_back({p.stamp.seconds(), p.pose.ToPose2()});
+  return poses;
 }
 
 Result<std::vector<Relation>> ReadRelations(const std::filesystem::path& path) {

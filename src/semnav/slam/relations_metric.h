@@ -27,6 +27,9 @@ struct TimedPose {
   Pose2 pose;
 };
 
+// A TUM trajectory file as planar timed poses (what both trajectory scores take); errors name the file.
+Result<std::vector<TimedPose>> ReadTimedTrajectory(const std::filesystem::path& path);
+
 struct RelationsMetricOptions {
   // A trajectory pose this close to a relation time is used as is (README's bridging rule).
   double match_tolerance = 0.1;  // s
