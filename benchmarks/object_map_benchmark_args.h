@@ -35,14 +35,19 @@ inline void ApplyRayOverrides(projection::FloorRayOptions& o) {
 }
 
 inline void ApplyOverrides(objects::SemnavFusionOptions& o) {
-  const std::map<std::string, double*> keys = {
-      {"blur_angular_speed", &o.blur_angular_speed}, {"blur_evidence_weight", &o.blur_evidence_weight},
-      {"blur_agree_chi2", &o.blur_agree_chi2},
-      {"exclusion_fraction", &o.exclusion_fraction}, {"gate_chi2", &o.gate_chi2},
-      {"log_odds_hit", &o.log_odds_hit},             {"log_odds_miss", &o.log_odds_miss},
-      {"remove_confirmed_below", &o.remove_confirmed_below}, {"remove_tentative_below", &o.remove_tentative_below},
-      {"cross_class_merge_fraction", &o.cross_class_merge_fraction}, {"process_sigma", &o.process_sigma},
-      {"cross_class_merge_chi2", &o.cross_class_merge_chi2}};
+  const std::map<std::string, double*> keys = {{"blur_angular_speed", &o.blur_angular_speed},
+                                               {"blur_evidence_weight", &o.blur_evidence_weight},
+                                               {"blur_agree_chi2", &o.blur_agree_chi2},
+                                               {"blur_confident_score", &o.blur_confident_score},
+                                               {"exclusion_fraction", &o.exclusion_fraction},
+                                               {"gate_chi2", &o.gate_chi2},
+                                               {"log_odds_hit", &o.log_odds_hit},
+                                               {"log_odds_miss", &o.log_odds_miss},
+                                               {"remove_confirmed_below", &o.remove_confirmed_below},
+                                               {"remove_tentative_below", &o.remove_tentative_below},
+                                               {"cross_class_merge_fraction", &o.cross_class_merge_fraction},
+                                               {"process_sigma", &o.process_sigma},
+                                               {"cross_class_merge_chi2", &o.cross_class_merge_chi2}};
   for (const auto& [key, value] : g_overrides) {
     if (key == "confirm_observations") {
       o.confirm_observations = static_cast<int>(value);

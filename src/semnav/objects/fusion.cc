@@ -48,6 +48,7 @@ std::string SemnavFusionOptions::Validate() const {
   if (!(blur_agree_chi2 >= 0.0)) return "blur_agree_chi2: must be >= 0";
   if (confirm_observations < 1) return "confirm_observations: must be >= 1";
   if (blurred_agreements_to_grant < 0) return "blurred_agreements_to_grant: must be >= 0";
+  if (!(blur_confident_score >= 0.0 && blur_confident_score <= 1.0)) return "blur_confident_score: must be in [0, 1]";
   if (!(remove_confirmed_below < 0.0 && remove_tentative_below < log_odds_hit)) {
     return "remove_confirmed_below/remove_tentative_below: need confirmed < 0 and tentative < log_odds_hit";
   }

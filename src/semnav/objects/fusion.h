@@ -64,7 +64,10 @@ struct SemnavFusionOptions {
   // of a hit shrinks) and a blurred miss says less about absence (the detector misses more), so a
   // hypothesis needs several times the blurred support, or sharp views, to be confirmed. Weight 0:
   // blurred frames only refine hypotheses they gate with and create none.
-  double blur_angular_speed = 0.4;  // rad/s
+  // 0.3, below the rate at which blur sets in (about 0.4 rad/s in the simulator): the odometry's
+  // central difference over two frames smears a turn's start and end, so frames at the threshold are
+  // taken as blurred (a confident detection in them still counts fully, blur_confident_score).
+  double blur_angular_speed = 0.3;  // rad/s
   double blur_evidence_weight = 0.4;
   // ... except a blurred observation that gates with a hypothesis within this squared Mahalanobis
   // distance (chi-square 2 dof; 2.41 = 70 %): it landed where the object already is, so its box was
@@ -78,7 +81,15 @@ struct SemnavFusionOptions {
   // like; blur boxes scatter by a fraction of the object's image size from frame to frame, so a
   // chain of three blurred views on one spot (the creator and 2 agreeing) is the object, seen while
   // the robot turns (a robot turning in place at a waypoint sees some objects only blurred).
-  int blurred_agreements_to_grant = 2;
+  // Off by default since blur_confident_score: a confident blurred view is taken as sharp, and chains
+  // of unconfident ones were as often blur clusters as objects (object_map_benchmark).
+  int blurred_agreements_to_grant = 0;
+  // A blurred frame's detection scoring at least this counts as a sharp one (0 disables). Motion blur
+  // costs a real object's box some confidence, but the wrong boxes blur puts near objects (seed 002's
+  // cluster 1) are the detector's least confident ones: the score is the detector's own evidence
+  // that the box is an object, so a confident box is not weakened for being blurred. Benchmark: any
+  // value from 0.6 to 0.75 gives the same recall (object_map_benchmark header).
+  double blur_confident_score = 0.7;
   // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
   // centres closer than about half the smaller one's footprint, so hypotheses of different classes
   // closer than cross_class_merge_fraction x the smaller class's typical footprint length

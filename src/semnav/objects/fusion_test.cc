@@ -32,6 +32,13 @@ projection::ObjectObservation Observe(const std::string& name, const Eigen::Vect
   return z;
 }
 
+// A blurred frame's typical wrong-or-weak box: scored below SemnavFusionOptions::blur_confident_score.
+projection::ObjectObservation Unsure(const std::string& name, const Eigen::Vector3d& p, double sigma) {
+  projection::ObjectObservation z = Observe(name, p, sigma);
+  z.score = 0.45;
+  return z;
+}
+
 std::unique_ptr<FusionBackend> Make(const std::string& name) {
   auto backend = CreateFusionBackend(name, FusionOptions{});
   EXPECT_TRUE(backend.ok());
@@ -143,10 +150,37 @@ TEST(SemnavFusion, BlurredFramesAreWeakerEvidence) {
     auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
     projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
     view.angular_speed = speed;
-    for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {Unsure("cup", p, 0.05)}, nullptr, nullptr});
     EXPECT_EQ(fusion->Objects().size(), speed > 0.0 ? 0u : 1u) << "angular speed " << speed;
-    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Unsure("cup", p, 0.05)}, nullptr, nullptr});
     EXPECT_EQ(fusion->Objects().size(), 1u) << "angular speed " << speed;
+  }
+}
+
+TEST(SemnavFusion, ConfidentDetectionsInBlurredFramesCountAsSharp) {
+  // A chair seen only while turning (a robot turning in place at a waypoint): two blurred views
+  // scored 0.8 count fully, 2 sightings; the third confirms it (K = 3). The same views scored 0.45
+  // (what blur's wrong boxes score) count 0.4 for the creator: 2.4 < 3 after three, so nothing.
+  // blur_confident_score = 0 restores the frame-only rule: the confident views are weak too.
+  const Eigen::Vector3d p(2.5, 0.0, 0.45);
+  for (const double threshold : {0.0, 0.7}) {
+    for (const double score : {0.45, 0.8}) {
+      FusionOptions options;
+      options.semnav.blur_confident_score = threshold;
+      auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+      projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+      view.angular_speed = 0.5;
+      for (int f = 0; f < 3; ++f) {
+        projection::ObjectObservation z = Observe("chair", p, 0.1);
+        z.score = score;
+        fusion->AddFrame({view, {z}, nullptr, nullptr});
+        if (f == 1) {
+          EXPECT_TRUE(fusion->Objects().empty());
+        }
+      }
+      const bool confirmed = threshold > 0.0 && score >= threshold;
+      EXPECT_EQ(fusion->Objects().size(), confirmed ? 1u : 0u) << "threshold " << threshold << " score " << score;
+    }
   }
 }
 
@@ -160,7 +194,7 @@ TEST(SemnavFusion, SharpViewsThatAgreeWithABlurredCreatorGrantItsWithheldEvidenc
     auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
     projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
     view.angular_speed = 1.0;
-    fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+    fusion->AddFrame({view, {Unsure("cup", p, 0.05)}, nullptr, nullptr});
     view.angular_speed = 0.0;
     for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
     EXPECT_EQ(fusion->Objects().size(), grant ? 1u : 0u) << "grant " << grant;
@@ -178,9 +212,9 @@ TEST(SemnavFusion, AChainOfThreeAgreeingBlurredViewsIsConfirmedTwoAreNot) {
     auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
     projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
     view.angular_speed = 0.5;
-    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Observe("chair", p, 0.1)}, nullptr, nullptr});
+    for (int f = 0; f < 2; ++f) fusion->AddFrame({view, {Unsure("chair", p, 0.1)}, nullptr, nullptr});
     EXPECT_TRUE(fusion->Objects().empty()) << "needed " << needed;
-    fusion->AddFrame({view, {Observe("chair", p + Eigen::Vector3d(0.03, 0.0, 0.0), 0.1)}, nullptr, nullptr});
+    fusion->AddFrame({view, {Unsure("chair", p + Eigen::Vector3d(0.03, 0.0, 0.0), 0.1)}, nullptr, nullptr});
     EXPECT_EQ(fusion->Objects().size(), needed == 2 ? 1u : 0u) << "needed " << needed;
   }
   // Blurred boxes scattered around a spot (each outside the agreement distance of the estimate) stay
@@ -189,7 +223,7 @@ TEST(SemnavFusion, AChainOfThreeAgreeingBlurredViewsIsConfirmedTwoAreNot) {
   projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
   view.angular_speed = 0.5;
   for (const double dy : {0.0, 0.2, -0.2, 0.35, -0.35}) {
-    fusion->AddFrame({view, {Observe("chair", p + Eigen::Vector3d(0.0, dy, 0.0), 0.1)}, nullptr, nullptr});
+    fusion->AddFrame({view, {Unsure("chair", p + Eigen::Vector3d(0.0, dy, 0.0), 0.1)}, nullptr, nullptr});
   }
   EXPECT_TRUE(fusion->Objects().empty());
 }
@@ -230,7 +264,7 @@ TEST(SemnavFusion, BlurredLabelsCountTheirFrameWeightInTheClassVote) {
   auto fusion = Make("semnav");
   projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
   view.angular_speed = 1.0;
-  for (int f = 0; f < 5; ++f) fusion->AddFrame({view, {Observe("bed", p, 0.05)}, nullptr, nullptr});
+  for (int f = 0; f < 5; ++f) fusion->AddFrame({view, {Unsure("bed", p, 0.05)}, nullptr, nullptr});
   ASSERT_EQ(fusion->Objects().size(), 1u);
   EXPECT_EQ(fusion->Objects()[0].class_name, "bed");
   view.angular_speed = 0.0;
@@ -254,7 +288,7 @@ TEST(SemnavFusion, ScatteredBlurredBoxesConfirmNothingWhereAgreeingOnesDo) {
     for (const Eigen::Vector2d& d : offsets) {
       const Eigen::Vector3d p = Eigen::Vector3d(2.5, 0.0, 0.4) + (scattered ? Eigen::Vector3d(d.x(), d.y(), 0.0)
                                                                             : Eigen::Vector3d::Zero());
-      fusion->AddFrame({view, {Observe("cup", p, 0.05)}, nullptr, nullptr});
+      fusion->AddFrame({view, {Unsure("cup", p, 0.05)}, nullptr, nullptr});
     }
     EXPECT_EQ(fusion->Objects().size(), scattered ? 0u : 1u) << (scattered ? "scattered" : "agreeing");
   }

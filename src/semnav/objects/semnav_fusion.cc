@@ -111,12 +111,16 @@ class SemnavFusion final : public FusionBackend {
   }
 
  private:
+  // A detection confident enough to count fully in a blurred frame (blur_confident_score).
+  bool Confident(const projection::ObjectObservation& z) const {
+    return options_.blur_confident_score > 0.0 && z.score >= options_.blur_confident_score;
+  }
+
   // One global assignment of the frame's observations of one class to that class's hypotheses.
-  // A blurred frame's evidence counts blur_evidence_weight (SemnavFusionOptions); a frame of weight
-  // 0 creates no hypothesis.
+  // A blurred frame's unconfident observations count blur_evidence_weight (SemnavFusionOptions); of
+  // weight 0 they create no hypothesis.
   void AssociateClass(const FusionFrame& frame, const std::string& class_name, const std::vector<int>& indices,
                       bool blurred, std::vector<char>& hit) {
-    const double weight = blurred ? options_.blur_evidence_weight : 1.0;
     std::vector<int> candidates;
     for (int h = 0; h < static_cast<int>(hit.size()); ++h) {
       if (hypotheses_[h].class_name == class_name) candidates.push_back(h);
@@ -134,13 +138,15 @@ class SemnavFusion final : public FusionBackend {
     const std::vector<int> assignment = SolveGatedAssignment(cost, options_.gate_chi2);
     for (int i = 0; i < cost.rows(); ++i) {
       const projection::ObjectObservation& z = frame.observations[indices[i]];
+      const bool weak = blurred && !Confident(z);  // a blurred view's evidence, unless the detector is sure
+      const double weight = weak ? options_.blur_evidence_weight : 1.0;
       if (assignment[i] >= 0) {
         const int h = candidates[assignment[i]];
         // Motion blur misplaces boxes; a blurred observation that lands where the hypothesis already
         // is (within agree_chi2) is not misplaced and counts as a sharp one.
         const bool agrees = cost(i, assignment[i]) < options_.blur_agree_chi2;
         Update(hypotheses_[h], z, agrees ? 1.0 : weight, weight);
-        if (agrees && options_.blur_agree_grants_creator) NoteAgreement(hypotheses_[h], blurred);
+        if (agrees && options_.blur_agree_grants_creator) NoteAgreement(hypotheses_[h], weak);
         hit[h] = 1;
       } else if (const int owner = GrossErrorOwner(z, candidates); owner >= 0) {
         hit[owner] = 1;
