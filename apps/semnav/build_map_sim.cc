@@ -7,6 +7,9 @@
 
 #include <fmt/format.h>
 
+#include <map>
+#include <string>
+
 #include <opencv2/imgcodecs.hpp>
 
 #include "build_map_sources.h"
@@ -76,8 +79,11 @@ struct SlamPoses {
 };
 
 SlamPoses RunSlamOnLog(const sim::Dataset& dataset) {
-  const std::vector<io::CarmenLaser> scans = io::LoadScans(dataset.carmen_log);
-  slam::SlamRunResult result = slam::RunSlam(scans, slam::SlamConfig{}, [](int done, int total) {
+  std::map<std::string, std::string> params;
+  const std::vector<io::CarmenLaser> scans = io::LoadScans(dataset.carmen_log, {}, &params);
+  slam::SlamConfig config;  // the default mode, with the laser mounting the log names
+  config.laser_forward_offset = io::FrontLaserOffset(params);
+  slam::SlamRunResult result = slam::RunSlam(scans, config, [](int done, int total) {
     fmt::print(stderr, "build-map: slam {}/{} scans\n", done, total);
   });
   SlamPoses poses;

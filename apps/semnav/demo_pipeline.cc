@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 #include <random>
 
 #include "semnav/io/carmen_log.h"
@@ -78,8 +80,10 @@ msg::DepthImage LoadDepth(const sim::DatasetCamera& camera, const sim::DatasetFr
 }  // namespace
 
 SlamStage RunSlamStage(const sim::Dataset& dataset) {
-  const std::vector<io::CarmenLaser> scans = io::LoadScans(dataset.carmen_log);
+  std::map<std::string, std::string> params;
+  const std::vector<io::CarmenLaser> scans = io::LoadScans(dataset.carmen_log, {}, &params);
   slam::SlamConfig config;  // the default mode, as `semnav slam` runs it
+  config.laser_forward_offset = io::FrontLaserOffset(params);
   const slam::SlamRunResult result = slam::RunSlam(scans, config, [](int done, int total) {
     spdlog::info("  slam: {}/{} scans", done, total);
   });

@@ -135,17 +135,21 @@ Result<SlamConfig> ReadSlamConfig(const std::filesystem::path& path, const SlamC
       status = ApplySection(path, key, kv.second, RbpfTable(&config.rbpf));
     } else if (key == "odometry") {
       status = ApplySection(path, key, kv.second, OdometryTable(&config.odometry));
+    } else if (key == "laser_forward_offset") {
+      try {
+        config.laser_forward_offset = kv.second.as<double>();
+      } catch (const YAML::Exception&) {
+        return At(path, kv.second, key, "value has the wrong type (expected metres)");
+      }
     } else {
-      return At(path, kv.first, key, "unknown key (expected mode, graph, rbpf or odometry)");
+      return At(path, kv.first, key, "unknown key (expected mode, graph, rbpf, odometry or laser_forward_offset)");
     }
     if (!status.ok()) return status.error();
   }
-  for (Status s : {config.graph.Validate(), config.rbpf.Validate(), config.odometry.Validate()}) {
-    if (!s.ok()) {
-      Error e = s.error();
-      e.file = path.string();
-      return e;
-    }
+  if (Status s = config.Validate(); !s.ok()) {
+    Error e = s.error();
+    e.file = path.string();
+    return e;
   }
   return config;
 }

@@ -4,6 +4,7 @@
 // naming the file, line and key), values are checked by the options' Validate().
 //
 //   mode: graph            # or rbpf
+//   laser_forward_offset: 0.1   # m, laser ahead of base_link (default: the log's PARAM robot_frontlaser_offset)
 //   graph:                 # GraphSlamOptions fields, same names
 //     node_min_distance: 0.15
 //   rbpf:                  # RbpfOptions fields, same names (motion model: alpha1..alpha4)

@@ -12,13 +12,15 @@ namespace {
 TEST(SlamConfig, ReadsKnownKeys) {
   testing::TemporaryDirectory dir;
   const auto path = dir.path() / "slam.yaml";
-  std::ofstream(path) << "mode: rbpf\ngraph:\n  node_min_distance: 0.3\nrbpf:\n  particles: 12\n  alpha1: 0.2\n";
+  std::ofstream(path) << "mode: rbpf\nlaser_forward_offset: 0.25\ngraph:\n  node_min_distance: 0.3\nrbpf:\n  particles: 12\n"
+                          "  alpha1: 0.2\n";
   auto config = ReadSlamConfig(path);
   ASSERT_TRUE(config.ok()) << config.error().ToString();
   EXPECT_EQ(config->mode, SlamMode::kRbpf);
   EXPECT_DOUBLE_EQ(config->graph.node_min_distance, 0.3);
   EXPECT_EQ(config->rbpf.particles, 12);
   EXPECT_DOUBLE_EQ(config->rbpf.motion.alpha1, 0.2);
+  EXPECT_EQ(config->laser_forward_offset, 0.25);
 }
 
 TEST(SlamConfig, UnknownKeyIsFatalAndNamed) {
@@ -47,6 +49,12 @@ TEST(SlamConfig, InvalidValueIsNamed) {
   auto typed = ReadSlamConfig(path);
   ASSERT_FALSE(typed.ok());
   EXPECT_EQ(typed.error().field, "graph.resolution");
+  for (const char* offset : {"abc", ".nan"}) {
+    std::ofstream(path) << "laser_forward_offset: " << offset << "\n";
+    auto bad_offset = ReadSlamConfig(path);
+    ASSERT_FALSE(bad_offset.ok()) << offset;
+    EXPECT_EQ(bad_offset.error().field, "laser_forward_offset") << offset;
+  }
 }
 
 }  // namespace

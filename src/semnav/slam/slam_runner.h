@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct SlamConfig {
   RbpfOptions rbpf;
   // Logs read from a file: each scan's odometry at its own time (odometry_interpolator.h).
   OdometryInterpolationOptions odometry;
+  // Forward offset of the laser from base_link (m), T_base_link_laser = (offset, 0, 0): the engines
+  // track the laser (odometry T_odom_base_link * T_base_link_laser), the trajectory is of base_link.
+  // Unset: RunSlamOnLog takes the log's PARAM robot_frontlaser_offset (0 if absent), RunSlam 0.
+  std::optional<double> laser_forward_offset;
+
+  Status Validate() const;
 };
 
 // What RunSlam* builds as the map.
