@@ -42,7 +42,8 @@
 // objects seen only blurred (the agreement rule needs a chain at chi^2 < 2.41).
 // Ablation: blur_agree_chi2=4.61 mono 92.0 % / 95.4 % (the same frontier, precision traded).
 // Then confident blurred detections count as sharp (blur_confident_score 0.7; 0.6-0.75 alike), the
-// blurred-chain grant off, blur from 0.3 rad/s: mono 95.6 % (worst 89.3) / 94.7 %, rgbd 96.5 / 96.5 %.
+// blurred-chain grant off, blur from 0.3 rad/s: mono 95.6 % (worst 89.3) / 94.7 %, rgbd 96.5 / 96.5 %;
+// the centre shift integrated over the unknown yaw: mono 96.1 / 95.0 %, rgbd 96.8 / 96.8 % (0.066 m).
 // Projection + fusion with 20 detections: 0.14 ms per frame (rgbd, semnav), 0.35 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]

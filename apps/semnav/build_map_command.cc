@@ -1,5 +1,6 @@
 // `semnav build-map DATASET --out BUNDLE [--projection rgbd|rgbd-cloud|mono] [--detections sim|CARD]
-//  [--poses ground-truth|slam|FILE] [--fusion semnav|naive] [--plotting-rules seed002|semnav]`: detections -> world (projection/) ->
+//  [--poses ground-truth|slam|FILE] [--fusion semnav|naive] [--plotting-rules seed002|semnav] [--every N]`: detections
+//  -> world (projection/) ->
 // one object per real object (objects/) -> a semantic map bundle (seed 001 eq. 4: grid + objects).
 // DATASET is a simulator output (dataset.json, docs/DATASET.md) or a TUM RGB-D folder.
 
@@ -73,6 +74,8 @@ SEMNAV_COMMAND(CommandSpec{
       command.add_option("--camera", args->camera, "Simulator camera (default: rgbd, or mono for --projection mono)");
       command.add_option("--min-score", args->min_score, "Ignore detections scoring below this");
       command.add_option("--threads", args->threads, "Detector threads (0: OpenCV default)");
+      command.add_option("--every", args->every, "Use every Nth camera frame (default 1: all)")
+          ->check(CLI::PositiveNumber);
       return [args] { return RunBuildMap(*args); };
     }});
 

@@ -144,6 +144,7 @@ SourceResult RunSimSource(const BuildMapArgs& args, objects::MapBuilder& builder
   const msg::OccupancyGrid& grid_message = result.grid;
   const PinholeCamera pinhole = OrThrowValue(PinholeCamera::Create(camera->intrinsics));
   for (std::size_t f = 0; f < camera->frames.size(); ++f) {
+    if (f % static_cast<std::size_t>(args.every) != 0) continue;
     const sim::DatasetFrame& frame = camera->frames[f];
     if ((f + 1) % 100 == 0) fmt::print(stderr, "build-map: frame {}/{}\n", f + 1, camera->frames.size());
     const std::optional<Pose3> T_world_base = FramePose(args.poses, frame, slam_poses, trajectory);

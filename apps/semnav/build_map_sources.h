@@ -24,6 +24,7 @@ struct BuildMapArgs {
   std::string camera;
   double min_score = 0.0;
   int threads = 0;
+  int every = 1;  // use every Nth camera frame (1: all): a shorter run, e.g. for tests under ASan
 };
 
 struct SourceResult {

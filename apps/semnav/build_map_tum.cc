@@ -56,7 +56,7 @@ SourceResult RunTumSource(const BuildMapArgs& args, objects::MapBuilder& builder
     const std::optional<Pose3> pose =
         args.poses == "ground-truth" ? frame.T_world_camera : InterpolateTrajectory(trajectory, frame.stamp, 0.05);
     if (++done % 20 == 0) fmt::print(stderr, "build-map: frame {}/{}\n", done, folder.frames.size());
-    if (!pose) continue;
+    if (!pose || (done - 1) % static_cast<std::size_t>(args.every) != 0) continue;
     const cv::Mat bgr = cv::imread(frame.rgb_path.string(), cv::IMREAD_COLOR);
     if (bgr.empty()) throw SemnavError(MakeError(ErrorCode::kIoError, "cannot read image").WithFile(frame.rgb_path.string()));
     msg::DepthImage depth;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "semnav/core/testing/shared_data.h"
 #include "semnav/objects/objects_json.h"
@@ -62,6 +63,35 @@ TEST_F(BuildMapCommand, GroundTruthPosesGiveABundleThatEvalMapScores) {
                                (dataset() / "ground_truth" / "objects.json").string() + " 2>&1");
   ASSERT_EQ(eval.exit_code, 0) << eval.output;
   EXPECT_NE(eval.output.find("Precision"), std::string::npos) << eval.output;
+}
+
+// "build-map: F frames, ..." plus "skipped S frames": every camera frame read (all have a pose).
+// (No std::regex: GCC 12 warns about its internals under -O1 with the sanitizers.)
+int FramesRead(const std::string& output) {
+  std::istringstream lines(output);
+  int fed = -1, skipped = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string tag, word;
+    int n = 0;
+    if (!(words >> tag >> word) || tag != "build-map:") continue;
+    if (word == "skipped" && (words >> n)) skipped = n;
+    if (std::istringstream(word) >> n && (words >> word) && word == "frames,") fed = n;
+  }
+  return fed < 0 ? -1 : fed + skipped;
+}
+
+TEST_F(BuildMapCommand, EveryNthFrameReadsThatShareOfTheFramesAndZeroIsAUsageError) {
+  const auto all = BuildMap(dataset().string() + " --out " + Out("bundle_all").string());
+  const auto half = BuildMap(dataset().string() + " --every 2 --out " + Out("bundle_half").string());
+  ASSERT_EQ(all.exit_code, 0) << all.output;
+  ASSERT_EQ(half.exit_code, 0) << half.output;
+  const int frames = FramesRead(all.output);
+  EXPECT_GT(frames, 10) << all.output;
+  EXPECT_EQ(FramesRead(half.output), (frames + 1) / 2) << half.output;
+  const auto zero = BuildMap(dataset().string() + " --every 0 --out " + Out("bundle_zero").string());
+  EXPECT_EQ(zero.exit_code, 1) << zero.output;
+  EXPECT_FALSE(fs::exists(Out("bundle_zero")));
 }
 
 TEST_F(BuildMapCommand, SlamPosesMapTheSameObjects) {

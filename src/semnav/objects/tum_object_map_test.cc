@@ -1,9 +1,8 @@
 // Real data: `semnav build-map` on ../shared/datasets/rgbd/tum_fr1_rpy (TUM freiburg1_rpy as shared:
-// every 4th frame of the sequence, all 174 of them used; ground-truth poses) with a shared YOLO
-// model, against the hand-picked approximate object points of its derived_approx_object_points.csv
-// (issue 6). Those points are single surface pixels back-projected by hand (two views agree within
-// 6 cm), not box centres, so the tolerances below are the size of half the object plus that
-// agreement, not the map's accuracy.
+// every 4th frame of the sequence, all 174 of them used, every 2nd under a sanitizer; ground-truth poses) with a shared
+// YOLO model, against the hand-picked approximate object points of its derived_approx_object_points.csv (issue 6).
+// Those points are single surface pixels back-projected by hand (two views agree within 6 cm), not box centres, so the
+// tolerances below are the size of half the object plus that agreement, not the map's accuracy.
 
 #include <gtest/gtest.h>
 
@@ -55,14 +54,22 @@ int CountNear(const ObjectMapFile& map, const std::string& cls, const Eigen::Vec
   return count;
 }
 
+// Under a sanitizer (10-20x slower) every 2nd of the 174 frames: 87 still see the keyboard, the
+// monitors, the mug and the chair several times each, so the same assertions hold.
+#ifdef SEMNAV_SANITIZED
+constexpr const char* kEvery = "2";
+#else
+constexpr const char* kEvery = "1";
+#endif
+
 TEST(TumObjectMapTest, Fr1RpyMapsTheKeyboardTheMainMonitorAndTheCupOnceNearTheirPoints) {
   SEMNAV_REQUIRE_SHARED_DATA(shared);
   const fs::path sequence = shared / "datasets" / "rgbd" / "tum_fr1_rpy";
   ::semnav::testing::TemporaryDirectory dir;
   const auto run = ::semnav::testing::RunCommand(
       ::semnav::testing::CliPath().string() + " build-map '" + sequence.string() + "' --detections '" +
-      (::semnav::testing::SourceDir() / "models" / "yolox-nano.yaml").string() + "' --threads 2 --out '" +
-      (dir.path() / "bundle").string() + "' 2>&1");
+      (::semnav::testing::SourceDir() / "models" / "yolox-nano.yaml").string() + "' --threads 2 --every " + kEvery +
+      " --out '" + (dir.path() / "bundle").string() + "' 2>&1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto map = ReadObjectsJson(dir.path() / "bundle" / "objects.json");
   ASSERT_TRUE(map.ok()) << map.error().ToString();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace semnav::projection {
 
@@ -56,6 +57,37 @@ double SizeImplausibility(const std::string& class_name, const msg::BoundingBox2
   return ew * ew + eh * eh;
 }
 
+namespace {
+
+// Expected extent along the ray of a footprint a x b (a >= b) seen W wide across it, and its variance.
+// The object's yaw relative to the ray, theta, is unknown (uniform on [0, pi/2] by symmetry) and its
+// scale s log-normal around 1: at theta the footprint spans W = s (a sin(theta) + b cos(theta)) across
+// the ray and D = s (a cos(theta) + b sin(theta)) along it. So given W, s = W / g(theta) and each theta
+// is weighted by the log-normal density of that scale (the Jacobian 1 / W is the same for every theta).
+// Two axis-aligned hypotheses alone (theta = 0 or pi/2) take an oblique view of a table, which is
+// wider than either side, for a face-on one and put its centre too near (mono: tables and beds came
+// out 0.2-0.27 m short along the ray). Integrated numerically over kThetaSteps midpoints.
+std::pair<double, double> ExtentAlongRay(double a, double b, double width, double size_log_sigma) {
+  constexpr int kThetaSteps = 32;
+  const double sigma = std::max(size_log_sigma, 1e-6);
+  double total = 0.0, mean = 0.0, second = 0.0;
+  for (int i = 0; i < kThetaSteps; ++i) {
+    const double theta = (i + 0.5) * (0.5 * M_PI / kThetaSteps);
+    const double across = a * std::sin(theta) + b * std::cos(theta);
+    const double along = width * (a * std::cos(theta) + b * std::sin(theta)) / across;
+    const double l = std::log(width / across) / sigma;
+    const double w = std::exp(-0.5 * l * l);
+    total += w;
+    mean += w * along;
+    second += w * along * along;
+  }
+  if (!(total > 1e-300)) return {width * std::sqrt(b / a), 0.0};  // implausible scale: the geometric mean
+  mean /= total;
+  return {mean, std::max(0.0, second / total - mean * mean)};
+}
+
+}  // namespace
+
 void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position,
                           double lateral_width, double visible_depth, const CentreShiftOptions& options) {
   if (!options.enabled) return;
@@ -65,24 +97,7 @@ void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d&
   const Eigen::Vector3d prior = DefaultClassSize(observation.class_name);
   const double a = std::max(prior.x(), prior.y());
   const double b = std::min(prior.x(), prior.y());
-  // Two orientation hypotheses for the footprint (the prior's shape at an unknown scale): its long
-  // side faces the camera (scale W / a, extent along the ray W b / a) or its short side does (scale
-  // W / b, extent W a / b). Each is weighted by how plausible its scale is under a log-normal size
-  // prior around the class's typical size; their spread adds to the uncertainty along the ray.
-  const double width = std::max(lateral_width, 1e-3);
-  const double d_long = width * b / a;
-  const double d_short = width * a / b;
-  const auto plausibility = [&](double scale) {
-    const double l = std::log(scale) / std::max(options.size_log_sigma, 1e-6);
-    return std::exp(-0.5 * l * l);
-  };
-  double w_long = plausibility(width / a);
-  double w_short = plausibility(width / b);
-  const double total = w_long + w_short;
-  w_long = total > 0.0 ? w_long / total : 0.5;
-  w_short = 1.0 - w_long;
-  const double along = w_long * d_long + w_short * d_short;
-  const double spread2 = w_long * (d_long - along) * (d_long - along) + w_short * (d_short - along) * (d_short - along);
+  const auto [along, spread2] = ExtentAlongRay(a, b, std::max(lateral_width, 1e-3), options.size_log_sigma);
   const double shift = std::clamp(0.5 * (along - visible_depth), 0.0, options.max_shift);
   const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
   observation.position += shift * d;

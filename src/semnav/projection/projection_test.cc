@@ -88,18 +88,32 @@ TEST(DepthLookup, CentreShiftMovesTheSurfacePointBackByHalfTheMetricWidth) {
   EXPECT_GT(observation->covariance(0, 0), observation->covariance(1, 1));
 }
 
-TEST(CentreShift, AnElongatedFootprintIsDeepWhenSeenEndOnAndShallowFaceOn) {
-  // A couch (typical footprint 1.8 x 0.8): 0.8 m wide across the ray it is seen end-on (1.8 m deep,
-  // centre ~0.9 m behind the surface); 1.8 m wide it is seen face-on (~0.4 m).
-  for (const auto& [width, expected] : {std::pair{0.8, 0.9}, std::pair{1.8, 0.4}}) {
+TEST(CentreShift, IsUnbiasedOverTheUnknownYawOfAnElongatedFootprint) {
+  // A couch of the class's typical footprint (1.8 x 0.8) seen at every yaw theta relative to the ray
+  // (1 degree steps): it is W = 1.8 sin(theta) + 0.8 cos(theta) wide across the ray and its centre
+  // lies D / 2 = (1.8 cos(theta) + 0.8 sin(theta)) / 2 behind its nearest point. The shift from W
+  // alone cannot be exact for every yaw (oblique and face-on views can be equally wide), but over
+  // the yaws it is unbiased (two axis-aligned hypotheses alone were 0.31 m short on average, RMS
+  // 0.38 m), and the covariance grows along the ray only.
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 90;
+  for (int k = 0; k < n; ++k) {
+    const double theta = (k + 0.5) * M_PI / 180.0;
     ObjectObservation o;
     o.class_name = "couch";
     o.position = {2.0, 0.0, 0.4};
     o.covariance = 0.01 * Eigen::Matrix3d::Identity();
+    const double width = 1.8 * std::sin(theta) + 0.8 * std::cos(theta);
     ShiftSurfaceToCentre(o, Eigen::Vector3d(0.0, 0.0, 0.9), width, 0.0, CentreShiftOptions{});
-    EXPECT_NEAR(o.position.x() - 2.0, expected, 0.05) << "width " << width;
+    const double error = (o.position.x() - 2.0) - 0.5 * (1.8 * std::cos(theta) + 0.8 * std::sin(theta));
+    sum += error;
+    sum2 += error * error;
     EXPECT_NEAR(o.position.y(), 0.0, 1e-12);
+    EXPECT_GT(o.covariance(0, 0), 0.01);
+    EXPECT_NEAR(o.covariance(1, 1), 0.01, 1e-12);
   }
+  EXPECT_NEAR(sum / n, 0.0, 0.03);
+  EXPECT_LT(std::sqrt(sum2 / n), 0.25);
 }
 
 TEST(DepthLookup, RobustMedianSurvivesAHoleAndRejectsBackground) {
