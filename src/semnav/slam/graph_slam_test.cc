@@ -77,9 +77,10 @@ void ExpectBeatsOdometry(SlamMode mode, double max_error) {
 
 TEST(GraphSlam, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kGraph, 0.05); }
 
-// Measured on the 2500-scan segment: graph 0.018 m, rbpf 0.033 m (0.045 m before its proposal
-// used the untempered covariance and motion draws, rbpf.h).
-TEST(Rbpf, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kRbpf, 0.05); }
+// Measured on the 2500-scan segment: graph 0.017 m, rbpf 0.026 m (0.045 m before its proposal
+// used the untempered covariance and motion draws, rbpf.h; 0.033 m before the scans between updates
+// were blended, internal/update_blend.h).
+TEST(Rbpf, BeatsRawOdometryOnAnIntelSegment) { ExpectBeatsOdometry(SlamMode::kRbpf, 0.04); }
 
 TEST(SlamRunner, ALogWithoutScansIsAClearError) {
   try {

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "semnav/slam/internal/tiled_map.h"
+#include "semnav/slam/internal/update_blend.h"
 #include "semnav/slam/scan_points.h"
 
 namespace semnav::slam {
@@ -281,18 +282,12 @@ std::vector<Pose2> Rbpf::Trajectory() const {
       steps.push_back(s);
     }
   }
+  if (steps.empty()) return {};  // no scan yet
   std::reverse(steps.begin(), steps.end());
-  std::vector<Pose2> poses;
-  poses.reserve(m.odometry.size());
-  std::size_t k = 0;
-  for (int j = 0; j < static_cast<int>(m.odometry.size()); ++j) {
-    while (k + 1 < steps.size() && steps[k + 1]->scan <= j) ++k;
-    const TrajectoryStep& s = *steps[k];
-    // Scans between filter updates: the update's pose carried by the raw odometry increment.
-    poses.push_back(s.pose *
-                    m.odometry[static_cast<std::size_t>(s.scan)].between(m.odometry[static_cast<std::size_t>(j)]));
-  }
-  return poses;
+  std::vector<internal::UpdatePose> updates;
+  updates.reserve(steps.size());
+  for (const TrajectoryStep* s : steps) updates.push_back({s->scan, s->pose});
+  return internal::BlendBetweenUpdates(m.odometry, updates);
 }
 
 grid::OccupancyGrid Rbpf::BuildMap() const {

@@ -85,8 +85,8 @@ class Rbpf {
 
   void AddScan(const msg::LaserScan& scan, const Pose2& odometry);
   void Finish();
-  // The best particle's trajectory: its pose at every update, carried to the scans in between by
-  // the raw odometry increments.
+  // The best particle's trajectory: its pose at every update; the scans in between get the raw
+  // odometry carried from the updates on both sides, blended (internal/update_blend.h).
   std::vector<Pose2> Trajectory() const;
   // The best particle's map.
   grid::OccupancyGrid BuildMap() const;
