@@ -23,27 +23,23 @@
 // The simulator: since 2026-12-14 the built-in world's monocular camera is at 0.9 m (was 0.5 m, tilt
 // 15 deg as before), 320x240 at 4 Hz (was 640x480 at 2 Hz, same field of view), and each camera has
 // its own detector random stream, so these figures are not comparable with earlier ones.
-// Measured 2026-12-14 (`object_map_benchmark --seeds 10 --work /tmp/omb_v3 --diagnose`):
-//   rgbd semnav      precision 95.3 % (worst seed 91.5 %), recall seen 96.3 % (752/781), world 90.6 %,
-//                    median error 0.056 m, p95 0.296 m, any label 95.1 % (752/791: 10 objects were
-//                    detected only under a similar class);  rgbd naive 10.8 % / 98.1 % (seen)
-//   mono semnav      precision 94.4 % (worst 88.9 %), recall seen 92.7 % (505/545), world 88.6 %,
-//                    median 0.101 m, p95 0.353 m;  mono semnav/002 84.9 % / 54.5 % seen;  mono naive
-//                    8.4 % / 78.9 % seen (96.4 % of its 442 placeable)
-// Held-out (`--seeds 5 --first-seed 11 --work /tmp/omb_v3`): rgbd semnav 95.4 % / 96.2 % seen
-// (376/391); mono semnav 93.0 % / 92.3 % seen (253/274), median 0.105 m; mono naive 8.6 % / 96.4 %
-// placeable.
-// What moved them (seeds 1-10): a chain of three agreeing blurred views confirms
-// (blurred_agreements_to_grant; rgbd 96.0 / 94.9 % -> 95.3 / 96.3 %); semnav's rules drop boxes cut
-// by the image's bottom border (bottom_margin_px; at 2 Hz mono 93.6 / 79.0 % -> 95.6 / 76.2 %); the
-// 4 Hz camera (89.6 / 93.2 %); gross-error views of well-seen objects absorbed (absorb_gross_errors:
-// 89.6 / 93.2 % -> 94.4 / 92.7 %; at 2 Hz 96.2 / 76.0 %). Monocular misses the targets: most
-// remaining false positives are blur clusters of 3-5 blurred boxes near a real object, most misses
-// objects seen only blurred (the agreement rule needs a chain at chi^2 < 2.41).
-// Ablation: blur_agree_chi2=4.61 mono 92.0 % / 95.4 % (the same frontier, precision traded).
-// Then confident blurred detections count as sharp (blur_confident_score 0.7; 0.6-0.75 alike), the
-// blurred-chain grant off, blur from 0.3 rad/s: mono 95.6 % (worst 89.3) / 94.7 %, rgbd 96.5 / 96.5 %;
-// the centre shift integrated over the unknown yaw: mono 96.1 / 95.0 %, rgbd 96.8 / 96.8 % (0.066 m).
+// Measured 2026-12-14, 08:55 UTC (`object_map_benchmark --seeds 10 --work /tmp/omb_v4 --diagnose`;
+// held-out: `--seeds 5 --first-seed 11`), precision (worst seed) / recall seen, median error:
+//   seeds 1-10   rgbd semnav 96.8 % (94.9) / 96.8 % (756/781), 0.066 m;  rgbd naive 10.8 % / 97.8 %
+//                mono semnav 97.9 % (92.7) / 95.0 % (518/545), 0.096 m;  mono semnav/002 89.3 / 62.6 %;
+//                mono naive 8.3 % / 79.3 % seen (96.8 % of its 442 placeable)
+//   seeds 11-15  rgbd semnav 97.4 % (96.1) / 96.2 % (376/391), 0.064 m;  mono semnav 95.2 % (89.7) /
+//                94.9 % (260/274), 0.100 m;  mono naive 8.7 % / 82.1 % seen (97.8 % placeable)
+// Before this session's changes: rgbd 95.3 / 96.3 % (held-out 95.4 / 96.2), mono 94.4 / 92.7 %
+// (held-out 93.0 / 92.3). What moved mono (seeds 1-10, in order): confident blurred detections count
+// as sharp (blur_confident_score 0.7; 0.6-0.75 alike), the blurred-chain grant off, blur from
+// 0.3 rad/s: 95.6 / 94.7 % (rgbd 96.5 / 96.5 %); the centre shift integrated over the unknown yaw:
+// 96.1 / 95.0 % (rgbd 96.8 / 96.8 %, median 0.056 -> 0.066 m); gross-error hypotheses absorbed into
+// the better-seen object they gate with: 98.1 / 94.9 %; the floor ray's side-cut width as a lower
+// bound: 97.9 / 95.0 % (held-out 95.6 / 94.2 -> 95.2 / 94.9 %). Earlier: the bottom-border rule
+// (bottom_margin_px), the 4 Hz camera, absorb_gross_errors for observations.
+// Remaining misses (15 seeds): a chair seen once or twice per run (9), a dining table whose views
+// are cut by the image's side (11), refrigerators seen 2-8 times with their top cut (13).
 // Projection + fusion with 20 detections: 0.14 ms per frame (rgbd, semnav), 0.35 ms (rgbd-cloud).
 //
 // Usage: object_map_benchmark [--seeds N=10] [--first-seed S=1] [--work DIR=/tmp/semnav_object_map_benchmark] [--world FILE]

@@ -101,6 +101,9 @@ struct SemnavFusionOptions {
   // floor contact): an observation that gates with no hypothesis, but with one of its class that has
   // at least confirm_observations sightings under its gross-error covariance (gate_chi2), is such a
   // view of that object: it counts as a hit (no miss) and neither moves it nor starts a new one.
+  // Likewise a same-class hypothesis with fewer sightings, created by such an observation before the
+  // object had K sightings, that gates with it under its creator's gross-error covariance (within
+  // max_association_distance): absorbed into it (mono seeds 1-10: precision 96.1 -> 98.1 %).
   bool absorb_gross_errors = true;
   // Minimum planar sigma of a hypothesis (numerical floor).
   double min_sigma = 0.01;  // m

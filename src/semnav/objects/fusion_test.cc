@@ -255,6 +255,40 @@ TEST(SemnavFusion, GrossErrorViewsOfAWellSeenObjectStartNoSecondOne) {
   }
 }
 
+TEST(SemnavFusion, AGrossErrorHypothesisStartedBeforeTheObjectWasWellSeenIsAbsorbed) {
+  // A chair seen once at 3 m, then 3 views whose box bottom was off its floor contact, 0.6 m farther
+  // along the ray: the chair has 1 sighting < K, so the first gross view starts a hypothesis and the
+  // other two agree with it (3 sightings: confirmed). Five more sharp views of the chair make it the
+  // better-supported one, and the gross hypothesis lies within its gate under the creator's
+  // gross-error covariance: absorbed, one chair. Without the rule two; 0.6 m across the ray (where a
+  // bottom-edge error cannot put a point) two either way.
+  const Eigen::Vector3d p(3.0, 0.0, 0.45);
+  const auto gross = [](const Eigen::Vector3d& at) {
+    projection::ObjectObservation z = Observe("chair", at, 0.06);
+    z.gross_covariance = z.covariance;
+    z.gross_covariance(0, 0) += 0.5 * 0.5;
+    return z;
+  };
+  for (const bool absorb : {false, true}) {
+    for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0.6, 0.0, 0.0), Eigen::Vector3d(0.0, 0.6, 0.0)}) {
+      FusionOptions options;
+      options.semnav.absorb_gross_errors = absorb;
+      auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+      const projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
+      fusion->AddFrame({view, {Observe("chair", p, 0.06)}, nullptr, nullptr});
+      for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {gross(p + offset)}, nullptr, nullptr});
+      EXPECT_EQ(fusion->Objects().size(), 1u) << "the gross hypothesis alone is confirmed";
+      for (int f = 0; f < 5; ++f) fusion->AddFrame({view, {Observe("chair", p, 0.06)}, nullptr, nullptr});
+      const bool along = offset.x() > 0.0;
+      const auto objects = fusion->Objects();
+      ASSERT_EQ(objects.size(), absorb && along ? 1u : 2u) << "absorb " << absorb << " along " << along;
+      if (objects.size() == 1) {
+        EXPECT_LT((objects[0].position - p).head<2>().norm(), 0.05);
+      }
+    }
+  }
+}
+
 TEST(SemnavFusion, BlurredLabelsCountTheirFrameWeightInTheClassVote) {
   // Five blurred boxes labelled "bed" on one spot (seed 002's blur cluster under a similar class),
   // then a dining table seen sharply 3 times there. The boxes agree with each other, so as evidence

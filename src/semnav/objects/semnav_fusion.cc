@@ -41,6 +41,9 @@ struct Hypothesis {
   // granted once a later observation agrees with it (SemnavFusionOptions::blur_agree_chi2).
   double withheld = 0.0;
   int blurred_agreements = 0;  // blurred observations that agreed with it (towards the grant)
+  // The creating observation's gross-error mode beyond its covariance (gross_covariance - covariance,
+  // projection::ObjectObservation; zero without one): how far off a gross error could have put it.
+  Eigen::Matrix3d gross_extra = Eigen::Matrix3d::Zero();
   std::vector<ExtentSample> extents;       // the first kMaxExtents box-cloud extents
   // Weighted sightings per detected class (after cross-class merges): a blurred frame's label counts
   // its evidence weight, so a cluster of blurred boxes of a similar class does not outvote the sharp
@@ -206,6 +209,7 @@ class SemnavFusion final : public FusionBackend {
     h.class_votes[z.class_name] = weight;
     h.log_odds = weight * options_.log_odds_hit;
     h.withheld = 1.0 - weight;
+    if (!z.gross_covariance.isZero()) h.gross_extra = z.gross_covariance - z.covariance;
     h.touched = true;
     AddExtent(h, z);
     hypotheses_.push_back(std::move(h));
@@ -248,7 +252,15 @@ class SemnavFusion final : public FusionBackend {
       for (std::size_t a = 0; a < hypotheses_.size() && !merged; ++a) {
         if (!hypotheses_[a].touched) continue;
         for (std::size_t b = 0; b < hypotheses_.size() && !merged; ++b) {
-          if (a == b || !ShouldMerge(hypotheses_[a], hypotheses_[b])) continue;
+          if (a == b) continue;
+          if (IsGrossErrorOf(hypotheses_[b], hypotheses_[a]) || IsGrossErrorOf(hypotheses_[a], hypotheses_[b])) {
+            const std::size_t from = IsGrossErrorOf(hypotheses_[b], hypotheses_[a]) ? b : a;
+            Absorb(hypotheses_[from == a ? b : a], hypotheses_[from]);
+            hypotheses_.erase(hypotheses_.begin() + static_cast<std::ptrdiff_t>(from));
+            merged = true;
+            continue;
+          }
+          if (!ShouldMerge(hypotheses_[a], hypotheses_[b])) continue;
           const std::size_t into = hypotheses_[a].number < hypotheses_[b].number ? a : b;
           const std::size_t from = into == a ? b : a;
           Merge(hypotheses_[into], hypotheses_[from]);
@@ -257,6 +269,29 @@ class SemnavFusion final : public FusionBackend {
         }
       }
     }
+  }
+
+  // `weak` is a same-class hypothesis a gross error could have made next to the well-supported
+  // `strong` (SemnavFusionOptions::absorb_gross_errors, applied to hypotheses as to observations: the
+  // creating view landed before `strong` had K sightings, and later gross views of the same episode
+  // chained onto it): less supported, and within the gate of `strong` under its creator's
+  // gross-error covariance (and the association's Euclidean backstop: without it, same-class objects
+  // a few metres apart along a view would be taken for one; seeds 1-10 recall 94.9 -> 92.3 %).
+  bool IsGrossErrorOf(const Hypothesis& weak, const Hypothesis& strong) const {
+    if (!options_.absorb_gross_errors || weak.gross_extra.isZero() || weak.class_name != strong.class_name)
+      return false;
+    if (strong.sightings < options_.confirm_observations - 1e-9 || weak.sightings >= strong.sightings) return false;
+    if ((weak.mean - strong.mean).head<2>().norm() > options_.max_association_distance) return false;
+    return PlanarMahalanobis2(weak.mean, strong.mean, weak.covariance + strong.covariance + weak.gross_extra) <
+           options_.gate_chi2;
+  }
+
+  // `from` was gross-error views of `into`: they count as its hits (no evidence against it) but do
+  // not move it.
+  static void Absorb(Hypothesis& into, const Hypothesis& from) {
+    into.observations += from.observations;
+    into.log_odds = std::max(into.log_odds, from.log_odds);
+    into.touched = true;
   }
 
   bool ShouldMerge(const Hypothesis& a, const Hypothesis& b) const {

@@ -66,20 +66,30 @@ namespace {
 // is weighted by the log-normal density of that scale (the Jacobian 1 / W is the same for every theta).
 // Two axis-aligned hypotheses alone (theta = 0 or pi/2) take an oblique view of a table, which is
 // wider than either side, for a face-on one and put its centre too near (mono: tables and beds came
-// out 0.2-0.27 m short along the ray). Integrated numerically over kThetaSteps midpoints.
-std::pair<double, double> ExtentAlongRay(double a, double b, double width, double size_log_sigma) {
+// out 0.2-0.27 m short along the ray). A box cut by the image's side measures only a lower bound of
+// W: then theta is weighted by P(s >= W / g) and s by its log-normal mean above that bound (the
+// truncated moments E[s^n | s >= k] = exp(n^2 sigma^2 / 2) Phi(n sigma - ln(k) / sigma) / Phi(-ln(k) / sigma)).
+// Integrated numerically over kThetaSteps midpoints.
+std::pair<double, double> ExtentAlongRay(double a, double b, double width, double size_log_sigma, bool truncated) {
   constexpr int kThetaSteps = 32;
   const double sigma = std::max(size_log_sigma, 1e-6);
+  const auto upper_tail = [](double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); };  // 1 - Phi(x)
   double total = 0.0, mean = 0.0, second = 0.0;
   for (int i = 0; i < kThetaSteps; ++i) {
     const double theta = (i + 0.5) * (0.5 * M_PI / kThetaSteps);
     const double across = a * std::sin(theta) + b * std::cos(theta);
-    const double along = width * (a * std::cos(theta) + b * std::sin(theta)) / across;
+    const double depth = a * std::cos(theta) + b * std::sin(theta);
     const double l = std::log(width / across) / sigma;
-    const double w = std::exp(-0.5 * l * l);
+    double w = std::exp(-0.5 * l * l), s1 = width / across, s2 = s1 * s1;
+    if (truncated) {
+      w = upper_tail(l);
+      if (w < 1e-12) continue;
+      s1 = std::exp(0.5 * sigma * sigma) * upper_tail(l - sigma) / w;
+      s2 = std::exp(2.0 * sigma * sigma) * upper_tail(l - 2.0 * sigma) / w;
+    }
     total += w;
-    mean += w * along;
-    second += w * along * along;
+    mean += w * depth * s1;
+    second += w * depth * depth * s2;
   }
   if (!(total > 1e-300)) return {width * std::sqrt(b / a), 0.0};  // implausible scale: the geometric mean
   mean /= total;
@@ -88,8 +98,8 @@ std::pair<double, double> ExtentAlongRay(double a, double b, double width, doubl
 
 }  // namespace
 
-void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position,
-                          double lateral_width, double visible_depth, const CentreShiftOptions& options) {
+void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position, double lateral_width,
+                          double visible_depth, const CentreShiftOptions& options, bool width_truncated) {
   if (!options.enabled) return;
   Eigen::Vector2d direction = (observation.position - camera_position).head<2>();
   if (direction.norm() < 1e-6) return;
@@ -97,12 +107,17 @@ void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d&
   const Eigen::Vector3d prior = DefaultClassSize(observation.class_name);
   const double a = std::max(prior.x(), prior.y());
   const double b = std::min(prior.x(), prior.y());
-  const auto [along, spread2] = ExtentAlongRay(a, b, std::max(lateral_width, 1e-3), options.size_log_sigma);
+  const auto [along, spread2] =
+      ExtentAlongRay(a, b, std::max(lateral_width, 1e-3), options.size_log_sigma, width_truncated);
   const double shift = std::clamp(0.5 * (along - visible_depth), 0.0, options.max_shift);
   const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
   observation.position += shift * d;
   const double variance = options.relative_sigma * options.relative_sigma * shift * shift + 0.25 * spread2;
   observation.covariance += variance * d * d.transpose();
+}
+
+bool CutBySides(const msg::BoundingBox2D& box, int image_width, const CentreShiftOptions& options) {
+  return box.min_x() <= options.border_px || box.max_x() >= image_width - options.border_px;
 }
 
 }  // namespace semnav::projection

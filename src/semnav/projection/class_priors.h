@@ -51,13 +51,19 @@ struct CentreShiftOptions {
   double max_shift = 1.2;       // m, cap on the shift (half the diagonal of a large bed)
   double relative_sigma = 0.3;  // sigma of the shift along the ray, as a fraction of the shift
   double size_log_sigma = 0.25; // spread of real sizes around the class's typical size (log scale)
+  double border_px = 2.0;       // a box edge this near the image's left or right border is cut (CutBySides)
 };
 
 // Moves `observation` (a point on the object's near side) along the horizontal direction from
 // `camera_position` by half the assumed extent along the ray minus `visible_depth` / 2 (the extent
 // along the ray already covered by the measurement; 0 for a single surface point), and inflates the
-// covariance along that direction. `lateral_width` is the object's measured width across the ray.
-void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position,
-                          double lateral_width, double visible_depth, const CentreShiftOptions& options);
+// covariance along that direction. `lateral_width` is the object's measured width across the ray;
+// `width_truncated`: only a lower bound of it (the box is cut by the image's side).
+void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position, double lateral_width,
+                          double visible_depth, const CentreShiftOptions& options, bool width_truncated = false);
+
+// Whether the box touches the image's left or right border (CentreShiftOptions::border_px): the object's
+// width is then more than the box shows.
+bool CutBySides(const msg::BoundingBox2D& box, int image_width, const CentreShiftOptions& options);
 
 }  // namespace semnav::projection

@@ -125,6 +125,9 @@ std::optional<ObjectObservation> DepthLookupProjector::Project(const msg::Detect
   observation.position = T_world_camera * p_camera;
   observation.covariance = CovarianceToWorld(T_world_camera, covariance_camera);
   const double lateral_width = detection.bbox.size_x * (*z) / view.camera.intrinsics().fx;
+  // The box's width as measured even when cut by the image's side (CutBySides): the depth at a cut
+  // box's centre pixel lies off the object's centre column, and treating the width as a lower bound
+  // moved RGB-D estimates too far (object_map_benchmark seeds 1-10: 25 -> 36 false positives).
   ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift);
   return observation;
 }

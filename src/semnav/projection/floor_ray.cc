@@ -111,7 +111,8 @@ std::optional<ObjectObservation> FloorRayProjector::Project(const msg::Detection
   }
   if (options_.centre_shift.enabled) {
     const double lateral_width = detection.bbox.size_x * range / view.camera.intrinsics().fx;
-    ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift);
+    ShiftSurfaceToCentre(observation, T_world_camera.translation(), lateral_width, 0.0, options_.centre_shift,
+                         CutBySides(detection.bbox, view.camera.width(), options_.centre_shift));
     observation.position.z() = options_.floor_z + 0.5 * DefaultClassSize(detection.class_name).z();
   }
   return observation;

@@ -116,6 +116,28 @@ TEST(CentreShift, IsUnbiasedOverTheUnknownYawOfAnElongatedFootprint) {
   EXPECT_LT(std::sqrt(sum2 / n), 0.25);
 }
 
+TEST(CentreShift, AWidthCutByTheImageSideIsALowerBound) {
+  // A chair (typical footprint 0.5 x 0.5) whose box is cut by the image's side shows 0.1 m of its
+  // width. Taken as its width, the centre would be 0.05 m behind the surface; as a lower bound the
+  // real width is what the size prior says, so the centre is about half the prior's mean depth
+  // along the ray behind it: 0.5 (cos + sin) averaged over yaws, 0.64 m, times the log-normal mean
+  // scale 1.03, halved: 0.33 m. A width above the prior moves it farther than the prior alone.
+  const auto shift = [](double width, bool truncated) {
+    ObjectObservation o;
+    o.class_name = "chair";
+    o.position = {2.0, 0.0, 0.45};
+    ShiftSurfaceToCentre(o, Eigen::Vector3d(0.0, 0.0, 0.9), width, 0.0, CentreShiftOptions{}, truncated);
+    return o.position.x() - 2.0;
+  };
+  EXPECT_NEAR(shift(0.1, false), 0.05, 1e-6);
+  EXPECT_NEAR(shift(0.1, true), 0.5 * 0.5 * (4.0 / M_PI) * std::exp(0.5 * 0.25 * 0.25), 0.01);
+  EXPECT_GT(shift(0.7, true), shift(0.7, false));
+  msg::BoundingBox2D box{10.0, 100.0, 20.0, 40.0};  // centre (10, 100): min_x = 0
+  EXPECT_TRUE(CutBySides(box, 640, CentreShiftOptions{}));
+  box.center_x = 320.0;
+  EXPECT_FALSE(CutBySides(box, 640, CentreShiftOptions{}));
+}
+
 TEST(DepthLookup, RobustMedianSurvivesAHoleAndRejectsBackground) {
   const msg::Detection2D det = Box(320, 240, 100, 100);
   // 9 hole pixels at the centre: the 7x7 Gaussian still finds depth (valid weight ~0.7).
