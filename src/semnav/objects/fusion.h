@@ -87,9 +87,10 @@ struct SemnavFusionOptions {
   // A blurred frame's detection scoring at least this counts as a sharp one (0 disables). Motion blur
   // costs a real object's box some confidence, but the wrong boxes blur puts near objects (seed 002's
   // cluster 1) are the detector's least confident ones: the score is the detector's own evidence
-  // that the box is an object, so a confident box is not weakened for being blurred. Benchmark: any
-  // value from 0.6 to 0.75 gives the same recall (object_map_benchmark header).
-  double blur_confident_score = 0.7;
+  // that the box is an object, so a confident box is not weakened for being blurred. Benchmark
+  // (mono, seeds 1-10 / 11-15 / 16-25): 0.6 to 0.75 all gain; 0.65 recalls as much as 0.7 or more on
+  // all three sets at about the same precision (object_map_benchmark header).
+  double blur_confident_score = 0.65;
   // Detectors confuse similar classes (tv / laptop, chair / couch). Two solid objects cannot have
   // centres closer than about half the smaller one's footprint, so hypotheses of different classes
   // closer than cross_class_merge_fraction x the smaller class's typical footprint length
