@@ -5,18 +5,23 @@
 # loading, SLAM, map and trajectory writing). Prints one table.
 #   usage: benchmarks/slam_benchmark.sh [BUILD_DIR (default build/release)] [LOGS...]
 #
-# Measured 2026-12-14 05:50 UTC, `benchmarks/slam_benchmark.sh build/release`, shared 2-core VM with
+# Measured 2026-12-14 08:50 UTC, `benchmarks/slam_benchmark.sh build/release`, shared 2-core VM with
 # the other sessions running (load 4-5; CPU seconds vary by about +-30 % from run to run: graph intel
-# 8.1-11.0 s, aces 4.2-5.4, mit-csail 3.8-5.0 over this session's runs, where the table before this one
-# had 8.08 / 6.61 / 3.94 at a lower load):
+# 9.0-11.9 s, aces 3.9-5.8, mit-csail 3.5-4.9 over this session's runs):
 #   | log       | mode  | abs. transl. error (m) | abs. rot. (deg) | CPU (s) | peak RSS (MB) |
-#   | intel     | graph | 0.0176 +- 0.0123       | 0.294           | 9.32    | 126.9         |
-#   | intel     | rbpf  | 0.0420 +- 0.0402       | 1.473           | 12.11   | 81.6          |
-#   | aces      | graph | 0.0349 +- 0.0316       | 0.347           | 5.44    | 134.7         |
-#   | aces      | rbpf  | 0.2012 +- 0.8338       | 1.257           | 9.56    | 95.9          |
-#   | mit-csail | graph | 0.0276 +- 0.0230       | 0.325           | 5.01    | 107.9         |
-#   | mit-csail | rbpf  | 0.0484 +- 0.0455       | 2.377           | 13.47   | 99.1          |
-# Graph mode: sub-cell kernels (graph_slam.h sub_cell_field; before: intel 0.0182, aces 0.0360,
+#   | intel     | graph | 0.0174 +- 0.0122       | 0.295           | 9.61    | 131.9         |
+#   | intel     | rbpf  | 0.0420 +- 0.0402       | 1.473           | 14.55   | 82.2          |
+#   | aces      | graph | 0.0343 +- 0.0317       | 0.347           | 4.97    | 138.1         |
+#   | aces      | rbpf  | 0.2012 +- 0.8338       | 1.257           | 7.28    | 93.6          |
+#   | mit-csail | graph | 0.0278 +- 0.0234       | 0.328           | 3.57    | 108.5         |
+#   | mit-csail | rbpf  | 0.0484 +- 0.0455       | 2.377           | 9.51    | 99.2          |
+# Graph mode: odometry edges between consecutive nodes and loop windows sized by the path through the
+# graph (graph_slam.h odometry_edges, loop_window_from_graph_distance; before: intel 0.0176, aces
+# 0.0349, mit-csail 0.0276 m; means over five jittered runs in graph_slam.h). aces misses 0.031 m: its
+# short relations cap it near 0.031 even with every long relation exact (docs/ARCHITECTURE.md, "aces
+# and the 0.031 m target"). Before: the 05:50 table (intel 0.0176 / 9.32 s / 126.9 MB, aces 0.0349 /
+# 5.44 s / 134.7 MB, mit-csail 0.0276 / 5.01 s / 107.9 MB).
+# Earlier: sub-cell kernels (graph_slam.h sub_cell_field; before: intel 0.0182, aces 0.0360,
 # mit-csail 0.0280 m) and FieldPyramid built with SIMD cv::max (aces' 528 pyramid builds were half
 # its CPU: 6.5-7.0 -> 4.4-4.5 s back to back, identical trajectory). Before the occupancy-weighted
 # front-end field (graph_slam.h front_end_field_by_occupancy): graph intel 0.0197 m / 9.25 s, aces

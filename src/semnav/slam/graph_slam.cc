@@ -54,14 +54,14 @@ GraphSlam::GraphSlam(const GraphSlamOptions& options) {
 
 GraphSlam::~GraphSlam() = default;
 
-Pose2 GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
-                                     bool guessed, GraphSlamStats* stats) {
+ScanMatchResult GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted,
+                                               bool guessed, GraphSlamStats* stats) {
   const internal::Submap& target = *submaps[static_cast<std::size_t>(active.front())].submap;
   RefineOptions weak = options.front_end;
   weak.translation_weight *= options.guessed_prior_scale;
   weak.rotation_weight *= options.guessed_prior_scale;
   ScanMatchResult best = RefineScanMatch(target.field(), points, predicted, predicted, guessed ? weak : options.front_end);
-  if (best.score >= options.rescue_score) return best.pose;
+  if (best.score >= options.rescue_score) return best;
   // Poor fit: fast turn, wheel slip, or odometry that stalled and then jumped (MIT CSAIL's FLASER
   // poses do this). Branch-and-bound search of a wider window on the active submap, then refine
   // from the best discrete pose with the prior moved there.
@@ -75,16 +75,41 @@ Pose2 GraphSlam::Impl::MatchFrontEnd(const std::vector<Eigen::Vector2d>& points,
   const auto coarse = CorrelativeScanMatch(pyramid, ThinPoints(points, options.loop_point_spacing), predicted, search);
   if (!coarse) {
     spdlog::debug("slam: scan {}: front-end score {:.2f}, rescue search found nothing", scans.size(), best.score);
-    return best.pose;
+    return best;
   }
   const ScanMatchResult rescued = RefineScanMatch(target.field(), points, coarse->pose, coarse->pose, weak);
   spdlog::debug("slam: scan {}: front-end score {:.2f}, rescued {:.2f} (moved {:.2f} m, {:.1f} deg)", scans.size(),
                 best.score, rescued.score, (rescued.pose.translation() - predicted.translation()).norm(),
                 RadToDeg(WrapAngle(rescued.pose.theta() - predicted.theta())));
-  return rescued.score > best.score ? rescued.pose : best.pose;
+  return rescued.score > best.score ? rescued : best;
 }
 
-void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const Pose2& local, GraphSlamStats* stats) {
+Eigen::Matrix3d GraphSlam::Impl::IntraInformation(const Eigen::Matrix3d& scan_information) const {
+  if (!options.intra_information_from_scan) {
+    return Eigen::Vector3d(options.intra_translation_weight, options.intra_translation_weight,
+                           options.intra_rotation_weight)
+        .asDiagonal();
+  }
+  return NormalisedInformation(scan_information, options.intra_translation_weight, options.intra_rotation_weight);
+}
+
+Eigen::Matrix3d OdometryInformation(const Pose2& increment, const GraphSlamOptions& o) {
+  const double d = increment.translation().norm();
+  const double sx = o.odometry_min_translation_sigma + o.odometry_translation_noise * d;
+  const double sy = o.odometry_min_translation_sigma + o.odometry_lateral_noise * d;
+  const double st = o.odometry_min_rotation_sigma + o.odometry_rotation_noise * std::abs(increment.theta()) +
+                    o.odometry_rotation_per_m * d;
+  return Eigen::Vector3d(1.0 / (sx * sx), 1.0 / (sy * sy), 1.0 / (st * st)).asDiagonal();
+}
+
+void GraphSlam::Impl::AddOdometryEdge(const Node& from, const Node& to) {
+  const Pose2 z = from.odometry.between(to.odometry);
+  AddGraphEdge({from.vertex, to.vertex, z, OdometryInformation(z, options), options.odometry_huber_delta},
+               z.translation().norm());
+}
+
+void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const NodeInput& input, GraphSlamStats* stats) {
+  const Pose2& local = input.local;
   const int node_index = static_cast<int>(nodes.size());
   Pose2 global = local;
   if (!nodes.empty()) {
@@ -94,13 +119,16 @@ void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const Pose2& local, Gr
   Node node;
   node.vertex = graph.AddVertex(global);
   node.local = local;
+  node.odometry = input.odometry;
+  node.odometry_fresh = input.odometry_fresh;
   node.path_length = path_length;
   node.scan = scan;
-  Eigen::Matrix3d intra = Eigen::Vector3d(options.intra_translation_weight, options.intra_translation_weight,
-                                          options.intra_rotation_weight)
-                              .asDiagonal();
+  const Eigen::Matrix3d intra = IntraInformation(input.scan_information);
   if (!nodes.empty()) {
-    graph.AddEdge({nodes.back().vertex, node.vertex, nodes.back().local.between(local), intra, 0.0});
+    const Pose2 step = nodes.back().local.between(local);
+    AddGraphEdge({nodes.back().vertex, node.vertex, step, intra, 0.0}, step.translation().norm());
+    if (options.odometry_edges && nodes.back().odometry_fresh && node.odometry_fresh)
+      AddOdometryEdge(nodes.back(), node);
   }
   nodes.push_back(std::move(node));
   ++stats->nodes;
@@ -118,7 +146,8 @@ void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const Pose2& local, Gr
   for (int s : active) {
     SubmapEntry& entry = submaps[static_cast<std::size_t>(s)];
     entry.submap->Insert(scan, local);
-    graph.AddEdge({entry.vertex, nodes.back().vertex, entry.submap->anchor().between(local), intra, 0.0});
+    const Pose2 in_submap = entry.submap->anchor().between(local);
+    AddGraphEdge({entry.vertex, nodes.back().vertex, in_submap, intra, 0.0}, in_submap.translation().norm());
   }
   if (submaps[static_cast<std::size_t>(active.front())].submap->num_scans() >= 2 * options.scans_per_submap) {
     submaps[static_cast<std::size_t>(active.front())].submap->Finish();
@@ -133,19 +162,23 @@ void GraphSlam::AddScan(const msg::LaserScan& scan, const Pose2& odometry) {
   Impl::ScanRecord record;
   if (m.nodes.empty()) {
     record.local = odometry;
-    m.AddNode(scan, odometry, &stats_);
+    m.AddNode(scan, {odometry, odometry, true, Eigen::Matrix3d::Zero()}, &stats_);
   } else {
     const bool stalled = odometry.isApprox(m.anchor_odometry, 1e-9);
     const Pose2 predicted =
         stalled ? m.last_local * m.last_increment : m.anchor_local * m.anchor_odometry.between(odometry);
     const std::vector<Eigen::Vector2d> matched =
         m.options.front_end_point_spacing > 0.0 ? ThinPoints(points, m.options.front_end_point_spacing) : points;
-    record.local = matched.size() >= 10 ? m.MatchFrontEnd(matched, predicted, stalled, &stats_) : predicted;
+    ScanMatchResult match;
+    match.pose = predicted;
+    match.scan_information.setZero();
+    if (matched.size() >= 10) match = m.MatchFrontEnd(matched, predicted, stalled, &stats_);
+    record.local = match.pose;
     m.path_length += (record.local.translation() - m.last_local.translation()).norm();
     const Pose2 since_node = m.nodes.back().local.between(record.local);
     if (since_node.translation().norm() >= m.options.node_min_distance ||
         std::abs(since_node.theta()) >= m.options.node_min_angle) {
-      m.AddNode(scan, record.local, &stats_);
+      m.AddNode(scan, {record.local, odometry, !stalled, match.scan_information}, &stats_);
       const int node = static_cast<int>(m.nodes.size()) - 1;
       if (node % m.options.loop_closure_every_n_nodes == 0) m.SearchLoopClosures(node, points, &stats_);
       if (++m.nodes_since_optimization >= m.options.optimize_every_n_nodes && m.closures_since_optimization > 0) {
@@ -173,7 +206,8 @@ void GraphSlam::Finish() {
   impl_->active.clear();
   impl_->submaps.clear();
   impl_->submaps.shrink_to_fit();
-  if (impl_->closures_since_optimization > 0 || stats_.optimizations == 0) {
+  // Odometry edges make the graph disagree with the front end even without new closures.
+  if (impl_->closures_since_optimization > 0 || stats_.optimizations == 0 || impl_->options.odometry_edges) {
     impl_->Optimize(impl_->options.final_optimize_iterations, &stats_);
   }
 }

@@ -52,6 +52,9 @@ struct GraphSlamOptions {
   // Gauss-Newton; prior weights towards the odometry prediction. The prior matters where the scan
   // alone is degenerate (long corridors: nothing constrains the pose along them), so it is an order
   // of magnitude above the generic RefineOptions default.
+  // A prior stiffer across the predicted heading than along it (RefineOptions::lateral_weight, YAML
+  // front_end_lateral_weight) is chaotic on aces (30 / 40 / 80 / 160 per m: 0.0376 / 0.0342 / 0.0354 /
+  // 0.0400 m, the along-track error grows with it) and worse on intel beyond 40: off.
   RefineOptions front_end{20, 1e-5, 20.0, 20.0};
   // Prior weights are scaled by this when the prediction is only a guess: odometry that stalled
   // (constant-velocity extrapolation) or the discrete pose of a rescue search.
@@ -72,6 +75,35 @@ struct GraphSlamOptions {
   double loop_translation_weight = 1e4;
   double loop_rotation_weight = 1e4;
   double loop_huber_delta = 3.0;      // Mahalanobis norm where the Huber kernel turns linear
+  // Front-end edges (submap -> node, previous node -> node) shaped by the front-end match's own
+  // information (scan term only, without the odometry prior; normalised like loop closures below:
+  // the best constrained translation direction gets intra_translation_weight), instead of the fixed
+  // diagonal, so that in a corridor they leave the pose along it to the odometry edges. Off: neutral
+  // to slightly worse (benchmarks/slam_benchmark.sh: intel 0.0176 -> 0.0177 m, aces 0.0349 ->
+  // 0.0349, mit-csail 0.0276; with odometry edges aces 0.0346 instead of 0.0343).
+  bool intra_information_from_scan = false;
+  // Odometry edges between consecutive nodes (Cartographer's odometry constraints in the global
+  // optimisation): measurement = the raw odometry increment, standard deviations
+  //   along (x of the earlier node) = odometry_min_translation_sigma + odometry_translation_noise * d,
+  //   across (y)                     = odometry_min_translation_sigma + odometry_lateral_noise * d,
+  //   theta                          = odometry_min_rotation_sigma + odometry_rotation_noise * |dtheta|
+  //                                    + odometry_rotation_per_m * d,
+  // d = the odometry's translation, with a Huber kernel (wheel slip). Not added where either node's
+  // odometry stalled (a constant-velocity guess, MIT CSAIL's FLASER poses). The rotation noise is loose
+  // on purpose: the scans fix rotation far better than intel's wheels (with 0.05 rad/rad, 0.02 rad/m
+  // and 0.005 rad the relations' rotation error grew from 0.294 to 0.344 deg on intel, 0.325 to 0.430
+  // on mit-csail). Measured over five runs each (the defaults and node_min_distance 0.14 / 0.16,
+  // scans_per_submap 33 / 37, to average over the logs' chaos), mean relations error before -> after:
+  // intel 0.0176 -> 0.0173 m (better in 5 of 5), aces 0.0366 -> 0.0356 (4 of 5), mit-csail 0.0280 ->
+  // 0.0281; simulator seeds 1-8 unchanged (after-fit mean 0.0267 m).
+  bool odometry_edges = true;
+  double odometry_translation_noise = 0.05;       // m per m
+  double odometry_lateral_noise = 0.02;           // m per m (a differential drive cannot move sideways)
+  double odometry_rotation_noise = 0.3;           // rad per rad
+  double odometry_rotation_per_m = 0.1;           // rad per m
+  double odometry_min_translation_sigma = 0.005;  // m
+  double odometry_min_rotation_sigma = 0.02;      // rad
+  double odometry_huber_delta = 3.0;
   // Loop-closure information shaped by the scan matcher's covariance (scaled to the weights above),
   // instead of the fixed diagonal of the weights. Off: neutral on the benchmark logs (+-0.0001 m) and
   // worse on the simulator demo log (0.26 vs < 0.2 m).
@@ -91,6 +123,17 @@ struct GraphSlamOptions {
   double loop_refined_min_score = 0.6; // after Gauss-Newton refinement
   double loop_base_linear_window = 0.6;    // m
   double loop_linear_window_per_m = 0.04;  // growth with the distance travelled since the last closure
+  // The distance the windows grow with, per candidate submap: the shortest path through the pose
+  // graph from the node to the submap (front-end and odometry edges cost the distance they span, loop
+  // closures nothing), i.e. the path since the robot was last tied to that submap. Off: the path since
+  // the last closure to any submap, which after closures to recent submaps gives a big loop's start
+  // the small window of a fresh revisit.
+  // On aces this is the revisit of the start after the big loop (870-945 s): with the old window the
+  // drift there (~1.3 m) was at or beyond the window, so whether the loop closed depended on chance
+  // (aces 0.0349-0.0388 m over five jittered runs, three of them with the loop open, std 0.048); with
+  // it 0.0349-0.0360, mean 0.0354 (and with odometry edges 0.0343-0.0356, mean 0.0349); intel,
+  // mit-csail and the simulator seeds unchanged.
+  bool loop_window_from_graph_distance = true;
   double loop_max_linear_window = 8.0;     // m
   double loop_base_angular_window = 0.12;  // rad
   double loop_angular_window_per_m = 0.004;

@@ -9,6 +9,7 @@ namespace {
 
 struct Normal {
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d point_H = Eigen::Matrix3d::Zero();  // H without the prior terms
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
   double point_cost = 0.0;
   double prior_cost = 0.0;
@@ -34,13 +35,21 @@ Normal Linearize(const LikelihoodField& field, const std::vector<Eigen::Vector2d
     n.point_cost += r * r;
     n.score += f;
   }
+  n.point_H = n.H;
   if (prior) {
-    const double wt = options.translation_weight;
+    // Translation residual in the prior's frame, e = R_p^T (t - t_p), weighted along / across.
+    const double wa = options.translation_weight;
+    const double wl = options.lateral_weight > 0.0 ? options.lateral_weight : wa;
     const double wr = options.rotation_weight;
-    const Eigen::Vector3d r(wt * (x(0) - prior->x()), wt * (x(1) - prior->y()), wr * WrapAngle(x(2) - prior->theta()));
-    const Eigen::Vector3d d(wt, wt, wr);
-    n.H += (d.cwiseProduct(d)).asDiagonal();
-    n.g += d.cwiseProduct(r);
+    const double cp = std::cos(prior->theta());
+    const double sp = std::sin(prior->theta());
+    const double dx = x(0) - prior->x();
+    const double dy = x(1) - prior->y();
+    const Eigen::Vector3d r(wa * (cp * dx + sp * dy), wl * (-sp * dx + cp * dy), wr * WrapAngle(x(2) - prior->theta()));
+    Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+    J << wa * cp, wa * sp, 0.0, -wl * sp, wl * cp, 0.0, 0.0, 0.0, wr;
+    n.H += J.transpose() * J;
+    n.g += J.transpose() * r;
     n.prior_cost = r.squaredNorm();
   }
   if (!points.empty()) n.score /= static_cast<double>(points.size());
@@ -86,6 +95,7 @@ ScanMatchResult RefineScanMatch(const LikelihoodField& field, const std::vector<
   Eigen::Matrix3d H = current.H;
   H.diagonal() += Eigen::Vector3d::Constant(1e-9);
   result.covariance = sigma2 * H.inverse();
+  result.scan_information = current.point_H / sigma2;
   return result;
 }
 

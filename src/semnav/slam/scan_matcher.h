@@ -23,6 +23,9 @@ struct ScanMatchResult {
   Pose2 pose;                                              // T_map_laser
   double score = 0.0;                                      // mean field value of the points, [0, 1]
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // (x, y, theta)
+  // The scan's own information about the pose, without the prior: (J^T J) / sigma_r^2 of the point
+  // residuals only. Its shape says what the scan constrains (in a corridor: little along it).
+  Eigen::Matrix3d scan_information = Eigen::Matrix3d::Identity();
   int iterations = 0;
 };
 
@@ -34,10 +37,15 @@ struct RefineOptions {
   // prior pose both are unused.
   double translation_weight = 2.0;   // per m
   double rotation_weight = 2.0;      // per rad
+  // Weight of the prior across the predicted heading (the prior pose's y axis), per m; <= 0: the
+  // translation weight (isotropic). A differential drive cannot move sideways, so its odometry is far
+  // better across the motion than along it.
+  double lateral_weight = 0.0;
 };
 
 // Gauss-Newton (with Levenberg damping) on sum_i (1 - f(T p_i))^2 + prior terms, starting at
-// `initial`. `points` are beam endpoints in the laser frame. Covariance: sigma_r^2 (J^T J)^-1.
+// `initial`. `points` are beam endpoints in the laser frame. Covariance: sigma_r^2 (J^T J)^-1, J of the
+// point and prior residuals.
 ScanMatchResult RefineScanMatch(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
                                 const Pose2& initial, const std::optional<Pose2>& prior, const RefineOptions& options);
 

@@ -110,6 +110,24 @@ TEST(ScanMatcher, NoMatchBelowTheMinimumScore) {
   EXPECT_FALSE(CorrelativeScanMatch(pyramid, far_points, Pose2(), CorrelativeSearchOptions{}).has_value());
 }
 
+// With no scan points the covariance is that of the prior alone, sigma_r^2 (J^T J)^-1 with the
+// residual floor sigma_r^2 = 1e-6: J^T J = R diag(w_along^2, w_lateral^2) R^T in the translation block,
+// R the predicted heading. Heading +90 deg: across the heading is world x.
+TEST(ScanMatcher, LateralPriorWeightActsAcrossThePredictedHeading) {
+  const LikelihoodField field(Eigen::Vector2d::Zero(), 0.05, 10, 10);
+  RefineOptions options;
+  options.translation_weight = 10.0;
+  options.lateral_weight = 40.0;
+  options.rotation_weight = 5.0;
+  const Pose2 prior(1.0, 2.0, kPi / 2);
+  const ScanMatchResult r = RefineScanMatch(field, {}, prior, prior, options);
+  EXPECT_TRUE(r.pose.isApprox(prior, 1e-12)) << r.pose;
+  EXPECT_NEAR(r.covariance(0, 0), 1e-6 / (40.0 * 40.0), 1e-12);
+  EXPECT_NEAR(r.covariance(1, 1), 1e-6 / (10.0 * 10.0), 1e-12);
+  EXPECT_NEAR(r.covariance(2, 2), 1e-6 / (5.0 * 5.0), 1e-12);
+  EXPECT_NEAR(r.covariance(0, 1), 0.0, 1e-15);
+  EXPECT_TRUE(r.scan_information.isZero());  // no points, no information from the scan
+}
 
 TEST(FieldPyramid, EachLevelIsTheMaximumOverItsBlock) {
   // Odd sizes, and widths below 2^h for the top levels: every border strip of the separable passes.

@@ -5,6 +5,7 @@
 
 #include <deque>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "semnav/slam/graph_slam.h"
@@ -13,12 +14,28 @@
 
 namespace semnav::slam {
 
+// `information` rescaled so that its best constrained translation direction gets translation_weight,
+// rotation capped at rotation_weight, plus 1% of diag(translation_weight, translation_weight,
+// rotation_weight) as a floor (graph_slam_loops.cc); the fixed diagonal when `information` is not usable.
+Eigen::Matrix3d NormalisedInformation(const Eigen::Matrix3d& information, double translation_weight,
+                                      double rotation_weight);
+
+// Information of an odometry edge with increment `increment` (graph_slam.h, odometry_edges).
+Eigen::Matrix3d OdometryInformation(const Pose2& increment, const GraphSlamOptions& options);
+
+// Per vertex (neighbour, path cost) lists of an undirected graph.
+using PathLinks = std::vector<std::vector<std::pair<int, double>>>;
+// Shortest path length from `source` to every vertex (Dijkstra), +inf beyond `max_distance`.
+std::vector<double> ShortestPathLengths(const PathLinks& links, int source, double max_distance);
+
 struct GraphSlam::Impl {
   explicit Impl(const GraphSlamOptions& o);
 
   struct Node {
     int vertex = 0;           // pose graph vertex
     Pose2 local;              // front-end pose (local frame)
+    Pose2 odometry;           // raw odometry of the node's scan
+    bool odometry_fresh = false;  // false: the odometry had stalled (the pose was a guess)
     double path_length = 0;   // m travelled (front end) up to this node
     msg::LaserScan scan;      // kept for the output map
   };
@@ -38,6 +55,7 @@ struct GraphSlam::Impl {
   GraphSlamOptions options;
   internal::SubmapOptions submap_options;
   PoseGraph graph;
+  PathLinks links;  // per vertex: (neighbour, path cost) of every graph edge, for loop windows
   std::vector<Node> nodes;
   std::vector<SubmapEntry> submaps;
   std::deque<int> active;  // indices into submaps, oldest first (the matching target)
@@ -57,11 +75,25 @@ struct GraphSlam::Impl {
   bool finished = false;  // Finish() ran: the submaps are freed
 
   // `guessed`: the prediction is a constant-velocity guess (stalled odometry), so its prior is weak.
-  Pose2 MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, bool guessed,
-                      GraphSlamStats* stats);
-  void AddNode(const msg::LaserScan& scan, const Pose2& local, GraphSlamStats* stats);
+  ScanMatchResult MatchFrontEnd(const std::vector<Eigen::Vector2d>& points, const Pose2& predicted, bool guessed,
+                                GraphSlamStats* stats);
+  // A new node at front-end pose `local`; `scan_information`: the front-end match's (scan term only).
+  struct NodeInput {
+    Pose2 local;
+    Pose2 odometry;
+    bool odometry_fresh = false;
+    Eigen::Matrix3d scan_information = Eigen::Matrix3d::Identity();
+  };
+  void AddNode(const msg::LaserScan& scan, const NodeInput& input, GraphSlamStats* stats);
+  Eigen::Matrix3d IntraInformation(const Eigen::Matrix3d& scan_information) const;
+  void AddOdometryEdge(const Node& from, const Node& to);
   void SearchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, GraphSlamStats* stats);
+  // The search window for a node against `entry`; `distances`: ShortestPathLengths from the node.
+  CorrelativeSearchOptions LoopSearchOptions(const SubmapEntry& entry, const std::vector<double>& distances) const;
   void Optimize(int iterations, GraphSlamStats* stats);
+  // Adds a pose graph edge; `path_cost` (m) is what the edge adds to the path length between its
+  // vertices (ShortestPathLengths; 0 for loop closures).
+  void AddGraphEdge(const PoseGraphEdge& edge, double path_cost);
   void TrimPyramidCache();
   // Current global estimate of a node / submap anchor.
   const Pose2& NodeGlobal(int node) const { return graph.pose(nodes[static_cast<std::size_t>(node)].vertex); }
