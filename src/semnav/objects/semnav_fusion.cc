@@ -41,6 +41,9 @@ struct Hypothesis {
   // granted once a later observation agrees with it (SemnavFusionOptions::blur_agree_chi2).
   double withheld = 0.0;
   int blurred_agreements = 0;  // blurred observations that agreed with it (towards the grant)
+  // The creating observation's gross-error mode beyond its covariance (gross_covariance - covariance,
+  // projection::ObjectObservation; zero without one): how far off a gross error could have put it.
+  Eigen::Matrix3d gross_extra = Eigen::Matrix3d::Zero();
   std::vector<ExtentSample> extents;       // the first kMaxExtents box-cloud extents
   // Weighted sightings per detected class (after cross-class merges): a blurred frame's label counts
   // its evidence weight, so a cluster of blurred boxes of a similar class does not outvote the sharp
@@ -111,12 +114,16 @@ class SemnavFusion final : public FusionBackend {
   }
 
  private:
+  // A detection confident enough to count fully in a blurred frame (blur_confident_score).
+  bool Confident(const projection::ObjectObservation& z) const {
+    return options_.blur_confident_score > 0.0 && z.score >= options_.blur_confident_score;
+  }
+
   // One global assignment of the frame's observations of one class to that class's hypotheses.
-  // A blurred frame's evidence counts blur_evidence_weight (SemnavFusionOptions); a frame of weight
-  // 0 creates no hypothesis.
+  // A blurred frame's unconfident observations count blur_evidence_weight (SemnavFusionOptions); of
+  // weight 0 they create no hypothesis.
   void AssociateClass(const FusionFrame& frame, const std::string& class_name, const std::vector<int>& indices,
                       bool blurred, std::vector<char>& hit) {
-    const double weight = blurred ? options_.blur_evidence_weight : 1.0;
     std::vector<int> candidates;
     for (int h = 0; h < static_cast<int>(hit.size()); ++h) {
       if (hypotheses_[h].class_name == class_name) candidates.push_back(h);
@@ -134,13 +141,15 @@ class SemnavFusion final : public FusionBackend {
     const std::vector<int> assignment = SolveGatedAssignment(cost, options_.gate_chi2);
     for (int i = 0; i < cost.rows(); ++i) {
       const projection::ObjectObservation& z = frame.observations[indices[i]];
+      const bool weak = blurred && !Confident(z);  // a blurred view's evidence, unless the detector is sure
+      const double weight = weak ? options_.blur_evidence_weight : 1.0;
       if (assignment[i] >= 0) {
         const int h = candidates[assignment[i]];
         // Motion blur misplaces boxes; a blurred observation that lands where the hypothesis already
         // is (within agree_chi2) is not misplaced and counts as a sharp one.
         const bool agrees = cost(i, assignment[i]) < options_.blur_agree_chi2;
         Update(hypotheses_[h], z, agrees ? 1.0 : weight, weight);
-        if (agrees && options_.blur_agree_grants_creator) NoteAgreement(hypotheses_[h], blurred);
+        if (agrees && options_.blur_agree_grants_creator) NoteAgreement(hypotheses_[h], weak);
         hit[h] = 1;
       } else if (const int owner = GrossErrorOwner(z, candidates); owner >= 0) {
         hit[owner] = 1;
@@ -200,6 +209,7 @@ class SemnavFusion final : public FusionBackend {
     h.class_votes[z.class_name] = weight;
     h.log_odds = weight * options_.log_odds_hit;
     h.withheld = 1.0 - weight;
+    if (!z.gross_covariance.isZero()) h.gross_extra = z.gross_covariance - z.covariance;
     h.touched = true;
     AddExtent(h, z);
     hypotheses_.push_back(std::move(h));
@@ -242,7 +252,15 @@ class SemnavFusion final : public FusionBackend {
       for (std::size_t a = 0; a < hypotheses_.size() && !merged; ++a) {
         if (!hypotheses_[a].touched) continue;
         for (std::size_t b = 0; b < hypotheses_.size() && !merged; ++b) {
-          if (a == b || !ShouldMerge(hypotheses_[a], hypotheses_[b])) continue;
+          if (a == b) continue;
+          if (IsGrossErrorOf(hypotheses_[b], hypotheses_[a]) || IsGrossErrorOf(hypotheses_[a], hypotheses_[b])) {
+            const std::size_t from = IsGrossErrorOf(hypotheses_[b], hypotheses_[a]) ? b : a;
+            Absorb(hypotheses_[from == a ? b : a], hypotheses_[from]);
+            hypotheses_.erase(hypotheses_.begin() + static_cast<std::ptrdiff_t>(from));
+            merged = true;
+            continue;
+          }
+          if (!ShouldMerge(hypotheses_[a], hypotheses_[b])) continue;
           const std::size_t into = hypotheses_[a].number < hypotheses_[b].number ? a : b;
           const std::size_t from = into == a ? b : a;
           Merge(hypotheses_[into], hypotheses_[from]);
@@ -251,6 +269,29 @@ class SemnavFusion final : public FusionBackend {
         }
       }
     }
+  }
+
+  // `weak` is a same-class hypothesis a gross error could have made next to the well-supported
+  // `strong` (SemnavFusionOptions::absorb_gross_errors, applied to hypotheses as to observations: the
+  // creating view landed before `strong` had K sightings, and later gross views of the same episode
+  // chained onto it): less supported, and within the gate of `strong` under its creator's
+  // gross-error covariance (and the association's Euclidean backstop: without it, same-class objects
+  // a few metres apart along a view would be taken for one; seeds 1-10 recall 94.9 -> 92.3 %).
+  bool IsGrossErrorOf(const Hypothesis& weak, const Hypothesis& strong) const {
+    if (!options_.absorb_gross_errors || weak.gross_extra.isZero() || weak.class_name != strong.class_name)
+      return false;
+    if (strong.sightings < options_.confirm_observations - 1e-9 || weak.sightings >= strong.sightings) return false;
+    if ((weak.mean - strong.mean).head<2>().norm() > options_.max_association_distance) return false;
+    return PlanarMahalanobis2(weak.mean, strong.mean, weak.covariance + strong.covariance + weak.gross_extra) <
+           options_.gate_chi2;
+  }
+
+  // `from` was gross-error views of `into`: they count as its hits (no evidence against it) but do
+  // not move it.
+  static void Absorb(Hypothesis& into, const Hypothesis& from) {
+    into.observations += from.observations;
+    into.log_odds = std::max(into.log_odds, from.log_odds);
+    into.touched = true;
   }
 
   bool ShouldMerge(const Hypothesis& a, const Hypothesis& b) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace semnav::projection {
 
@@ -56,8 +57,49 @@ double SizeImplausibility(const std::string& class_name, const msg::BoundingBox2
   return ew * ew + eh * eh;
 }
 
-void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position,
-                          double lateral_width, double visible_depth, const CentreShiftOptions& options) {
+namespace {
+
+// Expected extent along the ray of a footprint a x b (a >= b) seen W wide across it, and its variance.
+// The object's yaw relative to the ray, theta, is unknown (uniform on [0, pi/2] by symmetry) and its
+// scale s log-normal around 1: at theta the footprint spans W = s (a sin(theta) + b cos(theta)) across
+// the ray and D = s (a cos(theta) + b sin(theta)) along it. So given W, s = W / g(theta) and each theta
+// is weighted by the log-normal density of that scale (the Jacobian 1 / W is the same for every theta).
+// Two axis-aligned hypotheses alone (theta = 0 or pi/2) take an oblique view of a table, which is
+// wider than either side, for a face-on one and put its centre too near (mono: tables and beds came
+// out 0.2-0.27 m short along the ray). A box cut by the image's side measures only a lower bound of
+// W: then theta is weighted by P(s >= W / g) and s by its log-normal mean above that bound (the
+// truncated moments E[s^n | s >= k] = exp(n^2 sigma^2 / 2) Phi(n sigma - ln(k) / sigma) / Phi(-ln(k) / sigma)).
+// Integrated numerically over kThetaSteps midpoints.
+std::pair<double, double> ExtentAlongRay(double a, double b, double width, double size_log_sigma, bool truncated) {
+  constexpr int kThetaSteps = 32;
+  const double sigma = std::max(size_log_sigma, 1e-6);
+  const auto upper_tail = [](double x) { return 0.5 * std::erfc(x / std::sqrt(2.0)); };  // 1 - Phi(x)
+  double total = 0.0, mean = 0.0, second = 0.0;
+  for (int i = 0; i < kThetaSteps; ++i) {
+    const double theta = (i + 0.5) * (0.5 * M_PI / kThetaSteps);
+    const double across = a * std::sin(theta) + b * std::cos(theta);
+    const double depth = a * std::cos(theta) + b * std::sin(theta);
+    const double l = std::log(width / across) / sigma;
+    double w = std::exp(-0.5 * l * l), s1 = width / across, s2 = s1 * s1;
+    if (truncated) {
+      w = upper_tail(l);
+      if (w < 1e-12) continue;
+      s1 = std::exp(0.5 * sigma * sigma) * upper_tail(l - sigma) / w;
+      s2 = std::exp(2.0 * sigma * sigma) * upper_tail(l - 2.0 * sigma) / w;
+    }
+    total += w;
+    mean += w * depth * s1;
+    second += w * depth * depth * s2;
+  }
+  if (!(total > 1e-300)) return {width * std::sqrt(b / a), 0.0};  // implausible scale: the geometric mean
+  mean /= total;
+  return {mean, std::max(0.0, second / total - mean * mean)};
+}
+
+}  // namespace
+
+void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d& camera_position, double lateral_width,
+                          double visible_depth, const CentreShiftOptions& options, bool width_truncated) {
   if (!options.enabled) return;
   Eigen::Vector2d direction = (observation.position - camera_position).head<2>();
   if (direction.norm() < 1e-6) return;
@@ -65,29 +107,17 @@ void ShiftSurfaceToCentre(ObjectObservation& observation, const Eigen::Vector3d&
   const Eigen::Vector3d prior = DefaultClassSize(observation.class_name);
   const double a = std::max(prior.x(), prior.y());
   const double b = std::min(prior.x(), prior.y());
-  // Two orientation hypotheses for the footprint (the prior's shape at an unknown scale): its long
-  // side faces the camera (scale W / a, extent along the ray W b / a) or its short side does (scale
-  // W / b, extent W a / b). Each is weighted by how plausible its scale is under a log-normal size
-  // prior around the class's typical size; their spread adds to the uncertainty along the ray.
-  const double width = std::max(lateral_width, 1e-3);
-  const double d_long = width * b / a;
-  const double d_short = width * a / b;
-  const auto plausibility = [&](double scale) {
-    const double l = std::log(scale) / std::max(options.size_log_sigma, 1e-6);
-    return std::exp(-0.5 * l * l);
-  };
-  double w_long = plausibility(width / a);
-  double w_short = plausibility(width / b);
-  const double total = w_long + w_short;
-  w_long = total > 0.0 ? w_long / total : 0.5;
-  w_short = 1.0 - w_long;
-  const double along = w_long * d_long + w_short * d_short;
-  const double spread2 = w_long * (d_long - along) * (d_long - along) + w_short * (d_short - along) * (d_short - along);
+  const auto [along, spread2] =
+      ExtentAlongRay(a, b, std::max(lateral_width, 1e-3), options.size_log_sigma, width_truncated);
   const double shift = std::clamp(0.5 * (along - visible_depth), 0.0, options.max_shift);
   const Eigen::Vector3d d(direction.x(), direction.y(), 0.0);
   observation.position += shift * d;
   const double variance = options.relative_sigma * options.relative_sigma * shift * shift + 0.25 * spread2;
   observation.covariance += variance * d * d.transpose();
+}
+
+bool CutBySides(const msg::BoundingBox2D& box, int image_width, const CentreShiftOptions& options) {
+  return box.min_x() <= options.border_px || box.max_x() >= image_width - options.border_px;
 }
 
 }  // namespace semnav::projection
