@@ -10,11 +10,14 @@
 # 9.0-11.9 s, aces 3.9-5.8, mit-csail 3.5-4.9 over this session's runs):
 #   | log       | mode  | abs. transl. error (m) | abs. rot. (deg) | CPU (s) | peak RSS (MB) |
 #   | intel     | graph | 0.0174 +- 0.0122       | 0.295           | 9.61    | 131.9         |
-#   | intel     | rbpf  | 0.0420 +- 0.0402       | 1.473           | 14.55   | 82.2          |
+#   | intel     | rbpf  | 0.0302 +- 0.0295       | 0.877           | 10.53   | 82.2          |
 #   | aces      | graph | 0.0343 +- 0.0317       | 0.347           | 4.97    | 138.1         |
-#   | aces      | rbpf  | 0.2012 +- 0.8338       | 1.257           | 7.28    | 93.6          |
+#   | aces      | rbpf  | 0.1952 +- 0.8341       | 0.936           | 6.40    | 94.6          |
 #   | mit-csail | graph | 0.0278 +- 0.0234       | 0.328           | 3.57    | 108.5         |
-#   | mit-csail | rbpf  | 0.0484 +- 0.0455       | 2.377           | 9.51    | 99.2          |
+#   | mit-csail | rbpf  | 0.0399 +- 0.0326       | 1.478           | 11.04   | 99.1          |
+# rbpf rows: measured 09:06 UTC (load 2-4) after the in-between scans were blended (rbpf.h,
+# internal/update_blend.h; before: intel 0.0420, aces 0.2012, mit-csail 0.0484 m). Aces rbpf at the
+# default seed 42 breaks the loop; seeds 1-5: 0.042, 0.041, 0.054, 0.044, 0.042 m (GMapping 0.059).
 # Graph mode: odometry edges between consecutive nodes and loop windows sized by the path through the
 # graph (graph_slam.h odometry_edges, loop_window_from_graph_distance; before: intel 0.0176, aces
 # 0.0349, mit-csail 0.0276 m; means over five jittered runs in graph_slam.h). aces misses 0.031 m: its
