@@ -228,6 +228,20 @@ TEST(SemnavFusion, AChainOfThreeAgreeingBlurredViewsIsConfirmedTwoAreNot) {
   EXPECT_TRUE(fusion->Objects().empty());
 }
 
+// A chair view whose box bottom was off the floor contact: sigma 0.5 m more along the ray (+x).
+projection::ObjectObservation ChairWithContactError(const Eigen::Vector3d& at) {
+  projection::ObjectObservation z = Observe("chair", at, 0.06);
+  z.gross_covariance = z.covariance;
+  z.gross_covariance(0, 0) += 0.5 * 0.5;
+  return z;
+}
+
+std::unique_ptr<FusionBackend> FusionAbsorbingGrossErrors(bool absorb) {
+  FusionOptions options;
+  options.semnav.absorb_gross_errors = absorb;
+  return std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+}
+
 TEST(SemnavFusion, GrossErrorViewsOfAWellSeenObjectStartNoSecondOne) {
   // A chair seen 4 times at 3 m, then 3 views whose box bottom was off its floor contact: they land
   // 0.6 m farther along the viewing ray (+x), outside the gate, but inside their gross-error
@@ -235,20 +249,12 @@ TEST(SemnavFusion, GrossErrorViewsOfAWellSeenObjectStartNoSecondOne) {
   // gross views become a second chair. The same views 0.6 m to the side (across the ray) are a
   // second chair either way.
   const Eigen::Vector3d p(3.0, 0.0, 0.45);
-  const auto gross = [](const Eigen::Vector3d& at) {
-    projection::ObjectObservation z = Observe("chair", at, 0.06);
-    z.gross_covariance = z.covariance;
-    z.gross_covariance(0, 0) += 0.5 * 0.5;
-    return z;
-  };
   for (const bool absorb : {false, true}) {
     for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0.6, 0.0, 0.0), Eigen::Vector3d(0.0, 0.6, 0.0)}) {
-      FusionOptions options;
-      options.semnav.absorb_gross_errors = absorb;
-      auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+      auto fusion = FusionAbsorbingGrossErrors(absorb);
       const projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
       for (int f = 0; f < 4; ++f) fusion->AddFrame({view, {Observe("chair", p, 0.06)}, nullptr, nullptr});
-      for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {gross(p + offset)}, nullptr, nullptr});
+      for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {ChairWithContactError(p + offset)}, nullptr, nullptr});
       const bool along = offset.x() > 0.0;
       EXPECT_EQ(fusion->Objects().size(), absorb && along ? 1u : 2u) << "absorb " << absorb << " along " << along;
     }
@@ -263,20 +269,12 @@ TEST(SemnavFusion, AGrossErrorHypothesisStartedBeforeTheObjectWasWellSeenIsAbsor
   // gross-error covariance: absorbed, one chair. Without the rule two; 0.6 m across the ray (where a
   // bottom-edge error cannot put a point) two either way.
   const Eigen::Vector3d p(3.0, 0.0, 0.45);
-  const auto gross = [](const Eigen::Vector3d& at) {
-    projection::ObjectObservation z = Observe("chair", at, 0.06);
-    z.gross_covariance = z.covariance;
-    z.gross_covariance(0, 0) += 0.5 * 0.5;
-    return z;
-  };
   for (const bool absorb : {false, true}) {
     for (const Eigen::Vector3d& offset : {Eigen::Vector3d(0.6, 0.0, 0.0), Eigen::Vector3d(0.0, 0.6, 0.0)}) {
-      FusionOptions options;
-      options.semnav.absorb_gross_errors = absorb;
-      auto fusion = std::move(CreateFusionBackend("semnav", options)).ValueOrThrow();
+      auto fusion = FusionAbsorbingGrossErrors(absorb);
       const projection::CameraView view = ViewAt(0.0, 0.0, 0.0);
       fusion->AddFrame({view, {Observe("chair", p, 0.06)}, nullptr, nullptr});
-      for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {gross(p + offset)}, nullptr, nullptr});
+      for (int f = 0; f < 3; ++f) fusion->AddFrame({view, {ChairWithContactError(p + offset)}, nullptr, nullptr});
       EXPECT_EQ(fusion->Objects().size(), 1u) << "the gross hypothesis alone is confirmed";
       for (int f = 0; f < 5; ++f) fusion->AddFrame({view, {Observe("chair", p, 0.06)}, nullptr, nullptr});
       const bool along = offset.x() > 0.0;
