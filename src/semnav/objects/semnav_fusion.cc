@@ -253,8 +253,9 @@ class SemnavFusion final : public FusionBackend {
         if (!hypotheses_[a].touched) continue;
         for (std::size_t b = 0; b < hypotheses_.size() && !merged; ++b) {
           if (a == b) continue;
-          if (IsGrossErrorOf(hypotheses_[b], hypotheses_[a]) || IsGrossErrorOf(hypotheses_[a], hypotheses_[b])) {
-            const std::size_t from = IsGrossErrorOf(hypotheses_[b], hypotheses_[a]) ? b : a;
+          const bool b_is_gross_error_of_a = IsGrossErrorOf(hypotheses_[b], hypotheses_[a]);
+          if (b_is_gross_error_of_a || IsGrossErrorOf(hypotheses_[a], hypotheses_[b])) {
+            const std::size_t from = b_is_gross_error_of_a ? b : a;
             Absorb(hypotheses_[from == a ? b : a], hypotheses_[from]);
             hypotheses_.erase(hypotheses_.begin() + static_cast<std::ptrdiff_t>(from));
             merged = true;
@@ -278,8 +279,9 @@ class SemnavFusion final : public FusionBackend {
   // gross-error covariance (and the association's Euclidean backstop: without it, same-class objects
   // a few metres apart along a view would be taken for one; seeds 1-10 recall 94.9 -> 92.3 %).
   bool IsGrossErrorOf(const Hypothesis& weak, const Hypothesis& strong) const {
-    if (!options_.absorb_gross_errors || weak.gross_extra.isZero() || weak.class_name != strong.class_name)
+    if (!options_.absorb_gross_errors || weak.gross_extra.isZero() || weak.class_name != strong.class_name) {
       return false;
+    }
     if (strong.sightings < options_.confirm_observations - 1e-9 || weak.sightings >= strong.sightings) return false;
     if ((weak.mean - strong.mean).head<2>().norm() > options_.max_association_distance) return false;
     return PlanarMahalanobis2(weak.mean, strong.mean, weak.covariance + strong.covariance + weak.gross_extra) <

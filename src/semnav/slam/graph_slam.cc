@@ -127,8 +127,9 @@ void GraphSlam::Impl::AddNode(const msg::LaserScan& scan, const NodeInput& input
   if (!nodes.empty()) {
     const Pose2 step = nodes.back().local.between(local);
     AddGraphEdge({nodes.back().vertex, node.vertex, step, intra, 0.0}, step.translation().norm());
-    if (options.odometry_edges && nodes.back().odometry_fresh && node.odometry_fresh)
+    if (options.odometry_edges && nodes.back().odometry_fresh && node.odometry_fresh) {
       AddOdometryEdge(nodes.back(), node);
+    }
   }
   nodes.push_back(std::move(node));
   ++stats->nodes;
