@@ -25,9 +25,8 @@ TiledMap::TiledMap(const grid::OccupancyGridOptions& grid, const LikelihoodField
 }
 
 std::uint8_t TiledMap::Field(const CellIndex& c) const {
-  const auto it = tiles_.find(Key(FloorDiv(c.x, kTileBits), FloorDiv(c.y, kTileBits)));
-  if (it == tiles_.end()) return 0;
-  return it->second->field[static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x))];
+  const Tile* t = FindTile(FloorDiv(c.x, kTileBits), FloorDiv(c.y, kTileBits));
+  return t == nullptr ? 0 : t->field[static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x))];
 }
 
 double TiledMap::SumOverField(const std::vector<Eigen::Vector2d>& points, const Pose2& pose,
@@ -35,17 +34,16 @@ double TiledMap::SumOverField(const std::vector<Eigen::Vector2d>& points, const 
   // Same arithmetic as Pose2::operator*(Vector2d), so scores equal the per-point formulation exactly.
   const double c = std::cos(pose.theta()), s = std::sin(pose.theta());
   const double x = pose.x(), y = pose.y();
-  std::int64_t key = 0;
+  int tx = 0, ty = 0;
   const Tile* tile = nullptr;
   bool cached = false;
   double sum = 0.0;
   for (const Eigen::Vector2d& p : points) {
     const CellIndex cell = WorldToCell(Eigen::Vector2d(x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y()));
-    const std::int64_t k = Key(FloorDiv(cell.x, kTileBits), FloorDiv(cell.y, kTileBits));
-    if (!cached || k != key) {
-      const auto it = tiles_.find(k);
-      tile = it == tiles_.end() ? nullptr : it->second.get();
-      key = k;
+    const int cx = FloorDiv(cell.x, kTileBits), cy = FloorDiv(cell.y, kTileBits);
+    if (!cached || cx != tx || cy != ty) {
+      tile = FindTile(cx, cy);
+      tx = cx, ty = cy;
       cached = true;
     }
     const std::uint8_t v =
@@ -55,43 +53,86 @@ double TiledMap::SumOverField(const std::vector<Eigen::Vector2d>& points, const 
   return sum;
 }
 
-TiledMap::Tile* TiledMap::MutableTile(int tx, int ty) {
-  std::shared_ptr<Tile>& slot = tiles_[Key(tx, ty)];
+std::shared_ptr<TiledMap::Tile>& TiledMap::Slot(int tx, int ty) {
+  if (tx < tx0_ || ty < ty0_ || tx >= tx0_ + width_ || ty >= ty0_ + height_) {
+    // Grow with a margin, so a map that expands tile by tile is re-laid out only now and then.
+    constexpr int kMargin = 8;
+    const bool empty = width_ == 0;
+    const int x0 = empty ? tx - kMargin : std::min(tx0_, tx - kMargin);
+    const int y0 = empty ? ty - kMargin : std::min(ty0_, ty - kMargin);
+    const int x1 = empty ? tx + kMargin : std::max(tx0_ + width_ - 1, tx + kMargin);
+    const int y1 = empty ? ty + kMargin : std::max(ty0_ + height_ - 1, ty + kMargin);
+    std::vector<std::shared_ptr<Tile>> grown(static_cast<std::size_t>(x1 - x0 + 1) * static_cast<std::size_t>(y1 - y0 + 1));
+    for (int iy = 0; iy < height_; ++iy) {
+      for (int ix = 0; ix < width_; ++ix) {
+        grown[static_cast<std::size_t>(ty0_ + iy - y0) * static_cast<std::size_t>(x1 - x0 + 1) +
+              static_cast<std::size_t>(tx0_ + ix - x0)] =
+            std::move(table_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(ix)]);
+      }
+    }
+    table_ = std::move(grown);
+    tx0_ = x0, ty0_ = y0, width_ = x1 - x0 + 1, height_ = y1 - y0 + 1;
+    cached_slot_ = nullptr;  // the slots moved
+  }
+  return table_[static_cast<std::size_t>(ty - ty0_) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(tx - tx0_)];
+}
+
+std::shared_ptr<TiledMap::Tile>& TiledMap::Refill(int tx, int ty) {
+  std::shared_ptr<Tile>& slot = Slot(tx, ty);
+  cached_slot_ = &slot;
+  cached_writable_ = slot && slot.use_count() == 1 ? slot.get() : nullptr;
+  cached_tx_ = tx, cached_ty_ = ty;
+  return slot;
+}
+
+TiledMap::Tile* TiledMap::Writable(std::shared_ptr<Tile>& slot) {
   if (!slot) {
     slot = std::make_shared<Tile>();
+    ++num_tiles_;
   } else if (slot.use_count() > 1) {
     slot = std::make_shared<Tile>(*slot);  // copy-on-write
   }
   return slot.get();
 }
 
-TiledMap::Tile* TiledMap::CachedTile(const CellIndex& c) {
-  const std::int64_t key = Key(FloorDiv(c.x, kTileBits), FloorDiv(c.y, kTileBits));
-  if (cached_tile_ == nullptr || key != cached_key_) {
-    cached_tile_ = MutableTile(FloorDiv(c.x, kTileBits), FloorDiv(c.y, kTileBits));
-    cached_key_ = key;
-  }
-  return cached_tile_;
-}
-
 void TiledMap::Stamp(const CellIndex& c) {
   for (const KernelCell& k : *kernel_) {
     const CellIndex cell{c.x + k.dx, c.y + k.dy};
-    std::uint8_t& v = CachedTile(cell)->field[static_cast<std::size_t>(Mod(cell.y) * kTileSize + Mod(cell.x))];
-    v = std::max(v, k.value);
+    std::shared_ptr<Tile>& slot = CachedSlot(cell);
+    const std::size_t i = static_cast<std::size_t>(Mod(cell.y) * kTileSize + Mod(cell.x));
+    Tile* t = cached_writable_;
+    if (t == nullptr) {
+      if (slot && slot->field[i] >= k.value) continue;  // no change: leave a shared tile shared
+      t = cached_writable_ = Writable(slot);
+    }
+    t->field[i] = std::max(t->field[i], k.value);
   }
 }
 
+// A write to a tile another map shares is skipped when it would not change the cell (a miss on a
+// cell at min_log_odds, a hit on one at max_log_odds, both already known): free space crossed by many
+// beams saturates after a few scans, and skipping keeps the tile shared instead of cloning it for an
+// identical copy. A tile this map owns alone is written without the test (a branch per cell there
+// cost more than the write).
 void TiledMap::Update(const CellIndex& c, float delta) {
-  Tile* t = CachedTile(c);
+  std::shared_ptr<Tile>& slot = CachedSlot(c);
   const std::size_t i = static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x));
+  Tile* t = cached_writable_;
+  if (t == nullptr) {
+    if (slot && slot->known[i]) {
+      const float v = slot->log_odds[i];
+      if ((delta < 0.0f && v <= grid_.min_log_odds) || (delta > 0.0f && v >= grid_.max_log_odds)) return;
+    }
+    t = cached_writable_ = Writable(slot);
+  }
   t->log_odds[i] = std::clamp(t->log_odds[i] + delta, grid_.min_log_odds, grid_.max_log_odds);
   t->known[i] = 1;
 }
 
 void TiledMap::InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
                           const grid::ScanInsertionOptions& options) {
-  cached_tile_ = nullptr;
+  cached_slot_ = nullptr;  // tiles may have become shared (resampling) since the last scan
+  cached_writable_ = nullptr;
   const Eigen::Vector2d sensor = T_map_laser.translation();
   const double occupied_log_odds = std::log(grid_.occupied_threshold / (1.0 - grid_.occupied_threshold));
   std::vector<std::pair<Eigen::Vector2d, bool>> beams;
@@ -128,9 +169,13 @@ void TiledMap::InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
     std::uint8_t* m = mark(c);
     if (*m) continue;  // several beams of this scan ended in the cell: one hit update
     *m = 1;
+    // The field is a max over stamps, so stamping a cell that was already occupied (stamped when it
+    // crossed the threshold) changes nothing: stamp only on the crossing.
+    const std::size_t i = static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x));
+    const Tile* before = CachedSlot(c).get();
+    const bool was_occupied = before != nullptr && before->known[i] && before->log_odds[i] >= occupied_log_odds;
     Update(c, grid_.hit_log_odds);
-    const Tile* t = CachedTile(c);
-    if (t->log_odds[static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x))] >= occupied_log_odds) Stamp(c);
+    if (!was_occupied && CachedSlot(c)->log_odds[i] >= occupied_log_odds) Stamp(c);
   }
   for (const auto& [end, hit] : beams) {
     grid::TraverseRay(sensor, end, Eigen::Vector2d::Zero(), grid_.resolution, [&](const CellIndex& c) {
@@ -143,30 +188,35 @@ void TiledMap::InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser,
 }
 
 void TiledMap::CollectTiles(std::vector<const Tile*>* seen) const {
-  for (const auto& [key, tile] : tiles_) seen->push_back(tile.get());
+  for (const std::shared_ptr<Tile>& tile : table_) {
+    if (tile) seen->push_back(tile.get());
+  }
 }
 
 grid::OccupancyGrid TiledMap::ToGrid() const {
   grid::OccupancyGrid out(grid_);
-  if (tiles_.empty()) return out;
   int min_tx = 1 << 30, min_ty = 1 << 30, max_tx = -(1 << 30), max_ty = -(1 << 30);
-  for (const auto& [key, tile] : tiles_) {
-    const int tx = static_cast<int>(key >> 32);
-    const int ty = static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff));
-    min_tx = std::min(min_tx, tx), max_tx = std::max(max_tx, tx);
-    min_ty = std::min(min_ty, ty), max_ty = std::max(max_ty, ty);
+  for (int iy = 0; iy < height_; ++iy) {
+    for (int ix = 0; ix < width_; ++ix) {
+      if (!table_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(ix)]) continue;
+      min_tx = std::min(min_tx, tx0_ + ix), max_tx = std::max(max_tx, tx0_ + ix);
+      min_ty = std::min(min_ty, ty0_ + iy), max_ty = std::max(max_ty, ty0_ + iy);
+    }
   }
+  if (min_tx > max_tx) return out;
   const double r = grid_.resolution;
   out.EnsureContains(Eigen::Vector2d(min_tx * kTileSize * r, min_ty * kTileSize * r),
                      Eigen::Vector2d(((max_tx + 1) * kTileSize - 0.5) * r, ((max_ty + 1) * kTileSize - 0.5) * r));
-  for (const auto& [key, tile] : tiles_) {
-    const int tx = static_cast<int>(key >> 32);
-    const int ty = static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff));
-    for (int i = 0; i < kTileSize * kTileSize; ++i) {
-      if (!tile->known[static_cast<std::size_t>(i)]) continue;
-      const Eigen::Vector2d centre(((tx << kTileBits) + (i % kTileSize) + 0.5) * r,
-                                   ((ty << kTileBits) + (i / kTileSize) + 0.5) * r);
-      out.SetLogOdds(out.WorldToCell(centre), tile->log_odds[static_cast<std::size_t>(i)]);
+  for (int ty = min_ty; ty <= max_ty; ++ty) {
+    for (int tx = min_tx; tx <= max_tx; ++tx) {
+      const Tile* tile = FindTile(tx, ty);
+      if (tile == nullptr) continue;
+      for (int i = 0; i < kTileSize * kTileSize; ++i) {
+        if (!tile->known[static_cast<std::size_t>(i)]) continue;
+        const Eigen::Vector2d centre(((tx << kTileBits) + (i % kTileSize) + 0.5) * r,
+                                     ((ty << kTileBits) + (i / kTileSize) + 0.5) * r);
+        out.SetLogOdds(out.WorldToCell(centre), tile->log_odds[static_cast<std::size_t>(i)]);
+      }
     }
   }
   return out;

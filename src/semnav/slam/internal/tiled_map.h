@@ -9,7 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "semnav/core/grid_index.h"
@@ -33,13 +32,24 @@ class TiledMap {
 
   TiledMap(const grid::OccupancyGridOptions& grid, const LikelihoodFieldOptions& field);
   TiledMap(const TiledMap& other)
-      : grid_(other.grid_), field_options_(other.field_options_), tiles_(other.tiles_), kernel_(other.kernel_) {}
+      : grid_(other.grid_),
+        field_options_(other.field_options_),
+        table_(other.table_),
+        tx0_(other.tx0_),
+        ty0_(other.ty0_),
+        width_(other.width_),
+        height_(other.height_),
+        num_tiles_(other.num_tiles_),
+        kernel_(other.kernel_) {}
   TiledMap& operator=(const TiledMap& other) {
     grid_ = other.grid_;
     field_options_ = other.field_options_;
-    tiles_ = other.tiles_;
+    table_ = other.table_;
+    tx0_ = other.tx0_, ty0_ = other.ty0_, width_ = other.width_, height_ = other.height_;
+    num_tiles_ = other.num_tiles_;
     kernel_ = other.kernel_;
-    cached_tile_ = nullptr;
+    cached_slot_ = nullptr;
+    cached_writable_ = nullptr;
     return *this;
   }
 
@@ -60,33 +70,53 @@ class TiledMap {
   // Ray-casts a scan (seed 000 eq. 5; each cell once per scan, hits win) and stamps the field.
   void InsertScan(const msg::LaserScan& scan, const Pose2& T_map_laser, const grid::ScanInsertionOptions& options);
 
-  std::size_t num_tiles() const { return tiles_.size(); }
+  std::size_t num_tiles() const { return num_tiles_; }
   // Adds the addresses of this map's tiles to `seen` (for counting distinct live tiles).
   void CollectTiles(std::vector<const Tile*>* seen) const;
   // Copies the cells into a dense grid (the output map).
   grid::OccupancyGrid ToGrid() const;
 
  private:
-  static std::int64_t Key(int tx, int ty) {
-    return (static_cast<std::int64_t>(tx) << 32) ^ static_cast<std::uint32_t>(ty);
+  // The tile of tile coordinates (tx, ty), nullptr where none exists.
+  const Tile* FindTile(int tx, int ty) const {
+    const unsigned ix = static_cast<unsigned>(tx - tx0_), iy = static_cast<unsigned>(ty - ty0_);
+    if (ix >= static_cast<unsigned>(width_) || iy >= static_cast<unsigned>(height_)) return nullptr;
+    return table_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + ix].get();
   }
-  Tile* MutableTile(int tx, int ty);
-  // Tile of a cell, made writable, through a one-entry cache (consecutive cells of a ray mostly share
-  // a tile, and a tile made unique stays unique during one scan).
-  Tile* CachedTile(const CellIndex& c);
+  // The table slot of (tx, ty), growing the table to contain it (the slot may hold no tile yet).
+  std::shared_ptr<Tile>& Slot(int tx, int ty);
+  // Slot of a cell's tile through a one-entry cache (consecutive cells of a ray mostly share a tile).
+  std::shared_ptr<Tile>& CachedSlot(const CellIndex& c) {
+    const int tx = c.x >> kTileBits, ty = c.y >> kTileBits;  // arithmetic shift = floor division
+    if (cached_slot_ != nullptr && tx == cached_tx_ && ty == cached_ty_) [[likely]] {
+      return *cached_slot_;
+    }
+    return Refill(tx, ty);
+  }
+  // Points the cache at (tx, ty); out of line, so that the hit path above inlines into the ray loop.
+  [[gnu::noinline]] std::shared_ptr<Tile>& Refill(int tx, int ty);
+  // The slot's tile made writable: created if absent, cloned if another map shares it (copy-on-write).
+  Tile* Writable(std::shared_ptr<Tile>& slot);
   void Update(const CellIndex& c, float delta);
   void Stamp(const CellIndex& c);
 
   grid::OccupancyGridOptions grid_;
   LikelihoodFieldOptions field_options_;
-  std::unordered_map<std::int64_t, std::shared_ptr<Tile>> tiles_;
+  // Dense table of tile pointers over the tiles' bounding box (tx0_, ty0_, width_ x height_): a lookup
+  // is index arithmetic, where the hash map it replaced cost a hash and a probe per lookup (perf on
+  // aces: 9 % of the filter's time in the hash map's find and operator[]). A map spans a few thousand
+  // tiles at most, so copying the table at resampling stays cheap.
+  std::vector<std::shared_ptr<Tile>> table_;
+  int tx0_ = 0, ty0_ = 0, width_ = 0, height_ = 0;
+  std::size_t num_tiles_ = 0;
   struct KernelCell {
     int dx, dy;
     std::uint8_t value;
   };
   std::shared_ptr<const std::vector<KernelCell>> kernel_;
-  std::int64_t cached_key_ = 0;
-  Tile* cached_tile_ = nullptr;
+  int cached_tx_ = 0, cached_ty_ = 0;
+  std::shared_ptr<Tile>* cached_slot_ = nullptr;
+  Tile* cached_writable_ = nullptr;  // the cached slot's tile when this map owns it alone
 };
 
 }  // namespace semnav::slam::internal

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -100,6 +101,57 @@ TEST(TiledMap, SumOverFieldEqualsThePerPointSum) {
     EXPECT_DOUBLE_EQ(map.SumOverField(points, pose, table), expected);
   }
   EXPECT_GT(points_on_walls, 150);  // the identity pose puts every endpoint on its own wall cell
+}
+
+std::size_t DistinctTiles(const std::vector<const TiledMap*>& maps) {
+  std::vector<const TiledMap::Tile*> tiles;
+  for (const TiledMap* m : maps) m->CollectTiles(&tiles);
+  std::sort(tiles.begin(), tiles.end());
+  return static_cast<std::size_t>(std::unique(tiles.begin(), tiles.end()) - tiles.begin());
+}
+
+TEST(TiledMap, CopiesShareTilesUntilAWriteChangesACell) {
+  const grid::OccupancyGridOptions options = GridOptions();
+  TiledMap original(options, LikelihoodFieldOptions{0.05, 0.15});
+  grid::ScanInsertionOptions insertion;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> range(0.5f, 6.0f);
+  msg::LaserScan scan;
+  scan.angle_min = -3.1f;
+  scan.angle_increment = 0.0174f;
+  scan.range_min = 0.1f;
+  scan.range_max = 20.0f;
+  for (int i = 0; i < 357; ++i) scan.ranges.push_back(range(rng));
+  // Ten identical scans saturate every cell they touch (misses at min_log_odds after five, hits at
+  // max_log_odds after five).
+  for (int k = 0; k < 10; ++k) original.InsertScan(scan, Pose2(0.0, 0.0, 0.0), insertion);
+  const grid::OccupancyGrid before = original.ToGrid();
+  const std::size_t tiles = original.num_tiles();
+  ASSERT_GT(tiles, 4u);
+
+  TiledMap copy = original;
+  EXPECT_EQ(DistinctTiles({&original, &copy}), tiles);
+  // The same scan again changes no cell: the copy still shares every tile.
+  copy.InsertScan(scan, Pose2(0.0, 0.0, 0.0), insertion);
+  EXPECT_EQ(DistinctTiles({&original, &copy}), tiles);
+  // A scan from elsewhere changes cells: the copy clones the tiles it writes, the original is untouched.
+  copy.InsertScan(scan, Pose2(0.7, -0.4, 0.3), insertion);
+  EXPECT_GT(DistinctTiles({&original, &copy}), tiles);
+  EXPECT_EQ(original.num_tiles(), tiles);
+  const grid::OccupancyGrid after = original.ToGrid();
+  ASSERT_EQ(after.width(), before.width());
+  ASSERT_EQ(after.height(), before.height());
+  int changed_in_copy = 0;
+  const grid::OccupancyGrid copied = copy.ToGrid();
+  for (int y = 0; y < before.height(); ++y) {
+    for (int x = 0; x < before.width(); ++x) {
+      const CellIndex c{x, y};
+      ASSERT_EQ(after.LogOdds(c), before.LogOdds(c));
+      const Eigen::Vector2d w = before.CellCenter(c);
+      changed_in_copy += copied.LogOdds(copied.WorldToCell(w)) != before.LogOdds(c) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(changed_in_copy, 100);
 }
 
 }  // namespace
