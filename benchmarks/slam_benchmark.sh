@@ -22,7 +22,8 @@
 # graph (graph_slam.h odometry_edges, loop_window_from_graph_distance; before: intel 0.0176, aces
 # 0.0349, mit-csail 0.0276 m; means over five jittered runs in graph_slam.h). aces misses 0.031 m: its
 # short relations cap it near 0.031 even with every long relation exact (docs/ARCHITECTURE.md, "aces
-# and the 0.031 m target"). Before: the 05:50 table (intel 0.0176 / 9.32 s / 126.9 MB, aces 0.0349 /
+# and the 0.031 m target"; point-to-line ICP of each relation's two scans does not reproduce them
+# either: benchmarks/slam_relations_icp.cc). Before: the 05:50 table (intel 0.0176 / 9.32 s / 126.9 MB, aces 0.0349 /
 # 5.44 s / 134.7 MB, mit-csail 0.0276 / 5.01 s / 107.9 MB).
 # Earlier: sub-cell kernels (graph_slam.h sub_cell_field; before: intel 0.0182, aces 0.0360,
 # mit-csail 0.0280 m) and FieldPyramid built with SIMD cv::max (aces' 528 pyramid builds were half
