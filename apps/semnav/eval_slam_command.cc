@@ -1,6 +1,7 @@
 // `semnav eval-slam traj.txt RELATIONS [--log LOG] [--json]`: the relations metric of Kümmerle et al.
 // 2009 (semnav/slam/relations_metric.h). With --log, relation ends that have no trajectory pose within
-// 0.1 s are bridged with the log's raw odometry (ODOM lines, or the FLASER poses if it has none).
+// 0.1 s are bridged with the log's raw odometry (ODOM lines, or the FLASER poses if it has none). Also
+// prints how well the relations agree with each other where three of them close a triangle.
 
 #include <fmt/format.h>
 
@@ -40,6 +41,7 @@ int Run(const Args& args) {
   auto report = slam::EvaluateRelations(trajectory, relations, odometry);
   if (!report.ok()) throw SemnavError(Error(report.error()).WithFile(args.trajectory));
   const slam::RelationsReport& r = *report;
+  const slam::RelationsConsistency consistency = slam::CheckRelationsConsistency(relations);
   if (args.json) {
     const auto ms = [](const slam::MeanStd& m) { return nlohmann::json{{"mean", m.mean}, {"std", m.stddev}}; };
     nlohmann::json j = {{"relations", r.relations},
@@ -48,7 +50,12 @@ int Run(const Args& args) {
                         {"translation_sq_m2", ms(r.translation_squared)},
                         {"rotation_abs_deg", ms(r.rotation)},
                         {"rotation_sq_deg2", ms(r.rotation_squared)},
-                        {"translation_max_m", r.max_translation}};
+                        {"translation_max_m", r.max_translation},
+                        {"relations_consistency",
+                         {{"triangles", consistency.triangles},
+                          {"closure_translation_m", ms(consistency.translation)},
+                          {"closure_rotation_deg", ms(consistency.rotation)},
+                          {"per_relation_translation_m", consistency.per_relation_translation()}}}};
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("relations: {} ({} ends bridged with odometry)\n", r.relations, r.ends_bridged);
@@ -59,6 +66,12 @@ int Run(const Args& args) {
     fmt::print("absolute rotational error:    {:.3f} +- {:.3f} deg\n", r.rotation.mean, r.rotation.stddev);
     fmt::print("squared rotational error:     {:.3f} +- {:.3f} deg^2\n", r.rotation_squared.mean,
                r.rotation_squared.stddev);
+    if (consistency.triangles > 0) {
+      fmt::print("relations' own consistency:   {} triangles miss closing by {:.4f} m / {:.3f} deg on average "
+                 "(~{:.4f} m per relation if their errors are independent: what even the true trajectory would score on them)\n",
+                 consistency.triangles, consistency.translation.mean, consistency.rotation.mean,
+                 consistency.per_relation_translation());
+    }
   }
   return kExitOk;
 }

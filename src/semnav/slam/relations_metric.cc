@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "semnav/io/numeric_table.h"
 #include "semnav/io/tum_trajectory.h"
@@ -111,6 +113,41 @@ Result<RelationsReport> EvaluateRelations(const std::vector<TimedPose>& trajecto
   report.rotation = MeanStd::Of(er);
   report.rotation_squared = MeanStd::Of(er2);
   return report;
+}
+
+RelationsConsistency CheckRelationsConsistency(const std::vector<Relation>& relations, double time_tolerance) {
+  // Scan ids: relation times sorted, neighbours closer than the tolerance merged.
+  std::vector<double> times;
+  for (const Relation& r : relations) {
+    times.push_back(r.t1);
+    times.push_back(r.t2);
+  }
+  std::sort(times.begin(), times.end());
+  std::vector<double> firsts;  // the first time of each scan id
+  for (double t : times) {
+    if (firsts.empty() || t - firsts.back() >= time_tolerance) firsts.push_back(t);
+  }
+  const auto id = [&firsts](double t) {
+    return static_cast<int>(std::upper_bound(firsts.begin(), firsts.end(), t) - firsts.begin()) - 1;
+  };
+  std::map<std::pair<int, int>, Pose2> given;  // (id of t1, id of t2) -> delta, first occurrence
+  std::map<int, std::vector<int>> successors;
+  for (const Relation& r : relations) {
+    const std::pair<int, int> key{id(r.t1), id(r.t2)};
+    if (key.first == key.second || !given.emplace(key, r.delta).second) continue;
+    successors[key.first].push_back(key.second);
+  }
+  std::vector<double> translation, rotation;
+  for (const auto& [ac, d_ac] : given) {
+    for (int b : successors[ac.first]) {
+      const auto bc = given.find({b, ac.second});
+      if (b == ac.second || bc == given.end()) continue;
+      const Pose2 composed = given.at({ac.first, b}) * bc->second;
+      translation.push_back((composed.translation() - d_ac.translation()).norm());
+      rotation.push_back(RadToDeg(std::abs(WrapAngle(composed.theta() - d_ac.theta()))));
+    }
+  }
+  return {static_cast<int>(translation.size()), MeanStd::Of(translation), MeanStd::Of(rotation)};
 }
 
 }  // namespace semnav::slam

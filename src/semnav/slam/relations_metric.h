@@ -5,6 +5,7 @@
 // (t1, t2, d*) the estimated relation is d = P(t1)^-1 P(t2), e_t = ||d.xy - d*.xy||, e_r = |wrap(d.yaw -
 // d*.yaw)| (degrees); mean and standard deviation of e_t, e_t^2, e_r and e_r^2 over all relations.
 
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -60,5 +61,22 @@ Result<RelationsReport> EvaluateRelations(const std::vector<TimedPose>& trajecto
                                           const std::vector<Relation>& relations,
                                           const std::vector<TimedPose>& odometry,
                                           const RelationsMetricOptions& options = {});
+
+// How consistent the ground truth is with itself. The relations were made by aligning scan pairs, each
+// on its own, so where three of them close a triangle (a->b, b->c and a->c all given) the composition
+// d(a,b) d(b,c) should equal d(a,c); what it misses by is the relations' own error. With independent
+// errors of equal spread per relation, a triangle's residual is sqrt(3) times one relation's error,
+// so no trajectory can score much below mean residual / sqrt(3) on relations like these: a floor for
+// reading the metric (the triangles are mostly two loop-closing relations and a short one).
+struct RelationsConsistency {
+  int triangles = 0;
+  MeanStd translation;  // m, ||xy of d(a,b) d(b,c) - xy of d(a,c)|| per triangle
+  MeanStd rotation;     // deg
+  double per_relation_translation() const { return translation.mean / std::sqrt(3.0); }
+};
+
+// Relation ends are the same scan when their times differ by less than `time_tolerance` (s); a pair
+// given more than once counts once (its first line).
+RelationsConsistency CheckRelationsConsistency(const std::vector<Relation>& relations, double time_tolerance = 1e-3);
 
 }  // namespace semnav::slam

@@ -72,5 +72,36 @@ TEST(RelationsMetric, ReadsTheSharedIntelRelations) {
   EXPECT_EQ(relations->size(), 2984u);  // README
 }
 
+TEST(RelationsConsistency, MeasuresHowFarTrianglesOfRelationsMissClosing) {
+  // d01 d12 = (1, 0, 0) (0, 1, 90 deg) = (1, 1, 90 deg); the given d02 misses it by 0.1 m and 2 deg.
+  // d13 d32 = (0.5, 0, 0) (-0.5, 1, 90 deg) = (0, 1, 90 deg) = d12: a second triangle that closes.
+  // A repeat of 0 -> 1 with another delta counts once (its first line), an end 0.4 ms off is the same
+  // scan, and 2 -> 4 closes nothing.
+  const std::vector<Relation> relations = {{0.0, 1.0, Pose2(1.0, 0.0, 0.0)},
+                                           {1.0, 2.0, Pose2(0.0, 1.0, kPi / 2)},
+                                           {0.0004, 2.0, Pose2(1.1, 1.0, kPi / 2 + DegToRad(2.0))},
+                                           {0.0, 1.0, Pose2(5.0, 0.0, 0.0)},
+                                           {1.0, 3.0, Pose2(0.5, 0.0, 0.0)},
+                                           {3.0, 2.0, Pose2(-0.5, 1.0, kPi / 2)},
+                                           {2.0, 4.0, Pose2(1.0, 0.0, 0.0)}};
+  const RelationsConsistency c = CheckRelationsConsistency(relations);
+  EXPECT_EQ(c.triangles, 2);
+  EXPECT_NEAR(c.translation.mean, 0.05, 1e-9);
+  EXPECT_NEAR(c.rotation.mean, 1.0, 1e-9);
+  EXPECT_NEAR(c.per_relation_translation(), 0.05 / std::sqrt(3.0), 1e-12);
+  // With a tolerance below the 0.4 ms offset the first triangle is open.
+  EXPECT_EQ(CheckRelationsConsistency(relations, 1e-4).triangles, 1);
+}
+
+TEST(RelationsConsistency, TheAcesRelationsMissClosingByCentimetres) {
+  // 28 triangles, each two relations that close the loop back to the start and one short one; an
+  // independent script over the same file gave a mean residual of 0.0568 m.
+  SEMNAV_REQUIRE_SHARED_DATA(shared);
+  const auto relations = ReadRelations(shared / "datasets/laser/aces/aces.relations").ValueOrThrow();
+  const RelationsConsistency c = CheckRelationsConsistency(relations);
+  EXPECT_EQ(c.triangles, 28);
+  EXPECT_NEAR(c.translation.mean, 0.0568, 0.0005);
+}
+
 }  // namespace
 }  // namespace semnav::slam
