@@ -7,19 +7,14 @@
 #include <random>
 
 #include "semnav/core/frames.h"
+#include "semnav/core/testing/test_camera.h"
 #include "semnav/objects/evaluation.h"
 
 namespace semnav::objects {
 namespace {
 
 projection::CameraView ViewAt(double x, double y, double yaw) {
-  PinholeIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 525.0;
-  k.cx = 319.5;
-  k.cy = 239.5;
-  return {PinholeCamera::Create(k).value(), WorldFromRobot(Pose2(x, y, yaw)),
+  return {testing::Vga525Camera(), WorldFromRobot(Pose2(x, y, yaw)),
           CameraMountFromTilt({0.0, 0.0, 0.6}, 0.3)};
 }
 

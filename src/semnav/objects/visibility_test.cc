@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "semnav/core/frames.h"
+#include "semnav/core/testing/test_camera.h"
 
 namespace semnav::objects {
 namespace {
@@ -16,14 +17,7 @@ struct DepthScene {
   msg::DepthImage depth;
 };
 DepthScene LevelCamera(float far, float near, int u0, int u1) {
-  PinholeIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 525.0;
-  k.cx = 319.5;
-  k.cy = 239.5;
-  DepthScene scene{{PinholeCamera::Create(k).value(), WorldFromRobot(Pose2()), CameraMountFromTilt({0.0, 0.0, 1.0}, 0.0)},
-                   {}};
+  DepthScene scene{{testing::Vga525Camera(), WorldFromRobot(Pose2()), CameraMountFromTilt({0.0, 0.0, 1.0}, 0.0)}, {}};
   scene.depth.depth_m = cv::Mat(480, 640, CV_32FC1, cv::Scalar(far));
   if (u1 > u0) scene.depth.depth_m.colRange(u0, u1).setTo(near);
   return scene;

@@ -8,6 +8,7 @@
 
 #include "semnav/core/angle.h"
 #include "semnav/core/frames.h"
+#include "semnav/core/testing/test_camera.h"
 #include "semnav/projection/box_cloud.h"
 #include "semnav/projection/class_priors.h"
 #include "semnav/projection/depth_lookup.h"
@@ -16,17 +17,9 @@
 namespace semnav::projection {
 namespace {
 
-PinholeCamera TestCamera() {
-  PinholeIntrinsics k;
-  k.width = 640;
-  k.height = 480;
-  k.fx = k.fy = 525.0;
-  k.cx = 319.5;
-  k.cy = 239.5;
-  return PinholeCamera::Create(k).value();
+CameraView View(const Pose2& robot, const Pose3& mount) {
+  return {testing::Vga525Camera(), WorldFromRobot(robot), mount};
 }
-
-CameraView View(const Pose2& robot, const Pose3& mount) { return {TestCamera(), WorldFromRobot(robot), mount}; }
 
 msg::Detection2D Box(double cx, double cy, double w, double h, const std::string& name = "chair") {
   msg::Detection2D d;
@@ -117,7 +110,7 @@ TEST(DepthLookup, RobustMedianPrefersTheNearObjectOverAFartherMajority) {
 TEST(SizePlausibility, ABoxTooSmallOrTooLargeForItsClassAtThatDepthIsRejected) {
   // A bed (typical 2.0 x 1.5 x 0.5 m) box of 300 x 120 px: at 4 m it spans 2.29 x 0.91 m (inside
   // [1.5, 2.5] x [0.5, 2.5]); at 1 m 0.57 x 0.23 m: (ln(1.5 / 0.57) / 0.3)^2 + (ln(0.5 / 0.23) / 0.3)^2.
-  const PinholeCamera camera = TestCamera();
+  const PinholeCamera camera = testing::Vga525Camera();
   const SizePlausibilityOptions options;
   const msg::BoundingBox2D bed{320, 240, 300, 120};
   EXPECT_EQ(SizeImplausibility("bed", bed, 4.0, camera, options), 0.0);
