@@ -162,7 +162,9 @@ void Rbpf::Impl::UpdateParticle(Particle& p, const Pose2& odom_from, const Pose2
       for (int k = -1; k <= 1; ++k) {
         const Pose2 x(mode.x() + i * options.proposal_linear_delta, mode.y() + j * options.proposal_linear_delta,
                       mode.theta() + k * options.proposal_angular_delta);
-        const double log_w = LogLikelihood(p.map, points, x) + MotionLogDensity(x, predicted, increment);
+        // The mode itself was scored by the hill climb.
+        const double log_z = (i == 0 && j == 0 && k == 0) ? mode_score : LogLikelihood(p.map, points, x);
+        const double log_w = log_z + MotionLogDensity(x, predicted, increment);
         max_log = std::max(max_log, log_w);
         samples.push_back({Eigen::Vector3d(x.x(), x.y(), x.theta()), log_w});
       }

@@ -114,7 +114,7 @@ void TiledMap::Stamp(const CellIndex& c) {
 // beams saturates after a few scans, and skipping keeps the tile shared instead of cloning it for an
 // identical copy. A tile this map owns alone is written without the test (a branch per cell there
 // cost more than the write).
-void TiledMap::Update(const CellIndex& c, float delta) {
+inline void TiledMap::Update(const CellIndex& c, float delta) {
   std::shared_ptr<Tile>& slot = CachedSlot(c);
   const std::size_t i = static_cast<std::size_t>(Mod(c.y) * kTileSize + Mod(c.x));
   Tile* t = cached_writable_;

@@ -97,7 +97,8 @@ class TiledMap {
   [[gnu::noinline]] std::shared_ptr<Tile>& Refill(int tx, int ty);
   // The slot's tile made writable: created if absent, cloned if another map shares it (copy-on-write).
   Tile* Writable(std::shared_ptr<Tile>& slot);
-  void Update(const CellIndex& c, float delta);
+  // Inlined into the ray loop of InsertScan (a call per traversed cell was a quarter of the filter's time).
+  [[gnu::always_inline]] inline void Update(const CellIndex& c, float delta);
   void Stamp(const CellIndex& c);
 
   grid::OccupancyGridOptions grid_;
