@@ -15,6 +15,20 @@
 // Maps are frugal: a particle's map is a table of 32 x 32 cell tiles held by shared pointers;
 // resampling copies only the table, and a tile is copied the first time a particle writes to it
 // while another particle still shares it (copy-on-write).
+//
+// Known limit (aces; seeds 1-10 and 42: 9 close the big loop at 0.041-0.054 m, seeds 9 and 42 do not,
+// 0.146 / 0.195 m). The filter cannot correct past poses, and heading error picked up in feature-poor
+// stretches stays. Seed 42, the final best particle's ancestry against the graph-mode trajectory: at
+// scans 2744-2751 (corridor at x = -38.4, y = 17-19 m, each scan seeing ~4 m of wall) the whole
+// population's heading moves from +0.0 to +6.5 deg (median), because every particle's own map
+// prefers it: the best score over translations is flat from -2 to +5.5 deg of heading and peaks at
+// +5 (untempered -241 against -255 at 0), and where it is flat the climb keeps the heading of the
+// motion draw (2.9 deg sd per 0.5 m; aces' odometry is good to 0.8 deg rms per update there). The
+// position error then grows to 2-5 m and the revisit near scan 4200 is out of the matcher's reach.
+// Over seeds 1-10 + 42, every variant tried broke more seeds than this one (base: 2 of 11 above
+// 0.0593 m): the motion term in the climb's objective, a second climb from the prediction (always,
+// or for draws > 0.1 rad off), alpha2 0.003, start-draw noise x0.5 or x1.5, sigma 0.1, likelihood_gain
+// 15, resample_threshold 0.3, search steps 0.1 m / 0.1 rad (2-9 of 11 broken).
 
 #include <cstdint>
 #include <memory>
