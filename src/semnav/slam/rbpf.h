@@ -25,10 +25,12 @@
 // +5 (untempered -241 against -255 at 0), and where it is flat the climb keeps the heading of the
 // motion draw (2.9 deg sd per 0.5 m; aces' odometry is good to 0.8 deg rms per update there). The
 // position error then grows to 2-5 m and the revisit near scan 4200 is out of the matcher's reach.
-// Over seeds 1-10 + 42, every variant tried broke more seeds than this one (base: 2 of 11 above
-// 0.0593 m): the motion term in the climb's objective, a second climb from the prediction (always,
-// or for draws > 0.1 rad off), alpha2 0.003, start-draw noise x0.5 or x1.5, sigma 0.1, likelihood_gain
-// 15, resample_threshold 0.3, search steps 0.1 m / 0.1 rad (2-9 of 11 broken).
+// Every variant tried broke more seeds than this one (2 of 11 above GMapping's 0.0593 m). Over seeds
+// 1-10 + 42: a second climb from the prediction for draws > 0.1 rad off, start-draw noise x0.5 or
+// x1.5, sigma 0.1, likelihood_gain 15, resample_threshold 0.3, search steps 0.1 m / 0.1 rad (4-9 of 11
+// broken). Over fewer seeds: the motion term in the climb's objective (seeds 1-5 and 42: 0.060-0.124 m,
+// also with aces-fitted alphas), alpha2 0.003 (seeds 1-5, 9, 42: 5 of 7 above 0.0593), a second climb
+// from the prediction always (seed 42 0.042 m, seed 1 0.212), likelihood_skip 1 (seeds 42, 1, 3).
 
 #include <cstdint>
 #include <memory>
