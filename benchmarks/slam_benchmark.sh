@@ -5,16 +5,20 @@
 # loading, SLAM, map and trajectory writing). Prints one table.
 #   usage: benchmarks/slam_benchmark.sh [BUILD_DIR (default build/release)] [LOGS...]
 #
-# Measured 2026-12-14 08:50 UTC, `benchmarks/slam_benchmark.sh build/release`, shared 2-core VM with
-# the other sessions running (load 4-5; CPU seconds vary by about +-30 % from run to run: graph intel
-# 9.0-11.9 s, aces 3.9-5.8, mit-csail 3.5-4.9 over this session's runs):
+# Measured 2026-12-14 11:46 UTC, `benchmarks/slam_benchmark.sh build/release` (commit 7f48943), shared
+# 2-core VM, load 1.4-2 (nothing else running; CPU seconds still vary by about +-30 % between runs:
+# rbpf mit-csail 11.1 s here, 12.0 s twice right after; under load 4-5 graph intel 9.5-11.9 s):
 #   | log       | mode  | abs. transl. error (m) | abs. rot. (deg) | CPU (s) | peak RSS (MB) |
-#   | intel     | graph | 0.0174 +- 0.0122       | 0.295           | 9.61    | 131.9         |
-#   | intel     | rbpf  | 0.0302 +- 0.0295       | 0.877           | 10.53   | 82.2          |
-#   | aces      | graph | 0.0343 +- 0.0317       | 0.347           | 4.97    | 138.1         |
-#   | aces      | rbpf  | 0.1952 +- 0.8341       | 0.936           | 6.40    | 94.6          |
-#   | mit-csail | graph | 0.0278 +- 0.0234       | 0.328           | 3.57    | 108.5         |
-#   | mit-csail | rbpf  | 0.0399 +- 0.0326       | 1.478           | 11.04   | 99.1          |
+#   | intel     | graph | 0.0174 +- 0.0122       | 0.295           | 9.09    | 128.6         |
+#   | intel     | rbpf  | 0.0302 +- 0.0295       | 0.877           | 7.72    | 81.3          |
+#   | aces      | graph | 0.0343 +- 0.0317       | 0.347           | 4.05    | 131.7         |
+#   | aces      | rbpf  | 0.1952 +- 0.8341       | 0.936           | 4.89    | 89.8          |
+#   | mit-csail | graph | 0.0278 +- 0.0234       | 0.328           | 3.68    | 110.4         |
+#   | mit-csail | rbpf  | 0.0399 +- 0.0326       | 1.478           | 11.09   | 96.0          |
+# The aces relations are not consistent among themselves at that level: `semnav eval-slam` prints
+# how far triangles of relations miss closing (aces ~0.033 m per relation, intel 0.012, mit-csail
+# 0.027). rbpf CPU: the dense tile table and no-op writes that keep tiles shared (rbpf.h,
+# internal/tiled_map.h) took 14-19 % off, identical trajectories (side by side: aces 6.6-6.8 -> 5.4 s).
 # rbpf rows: measured 09:06 UTC (load 2-4) after the in-between scans were blended (rbpf.h,
 # internal/update_blend.h; before: intel 0.0420, aces 0.2012, mit-csail 0.0484 m). Aces rbpf at the
 # default seed 42 breaks the loop; seeds 1-5: 0.042, 0.041, 0.054, 0.044, 0.042 m (GMapping 0.059).
