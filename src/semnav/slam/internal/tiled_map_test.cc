@@ -69,11 +69,9 @@ TEST(TiledMap, ScratchMarksDoNotLeakIntoTheNextScan) {
   EXPECT_FLOAT_EQ(CellLogOdds(map, 2.025, 0.025), options.hit_log_odds);
 }
 
-TEST(TiledMap, SumOverFieldEqualsThePerPointSum) {
-  const grid::OccupancyGridOptions options = GridOptions();
-  TiledMap map(options, LikelihoodFieldOptions{0.05, 0.15});
-  grid::ScanInsertionOptions insertion;
-  std::mt19937 rng(7);
+// 357 beams almost all around, ranges drawn uniformly in [0.5, 6] m.
+msg::LaserScan RandomScan(unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<float> range(0.5f, 6.0f);
   msg::LaserScan scan;
   scan.angle_min = -3.1f;
@@ -81,6 +79,14 @@ TEST(TiledMap, SumOverFieldEqualsThePerPointSum) {
   scan.range_min = 0.1f;
   scan.range_max = 20.0f;
   for (int i = 0; i < 357; ++i) scan.ranges.push_back(range(rng));
+  return scan;
+}
+
+TEST(TiledMap, SumOverFieldEqualsThePerPointSum) {
+  const grid::OccupancyGridOptions options = GridOptions();
+  TiledMap map(options, LikelihoodFieldOptions{0.05, 0.15});
+  grid::ScanInsertionOptions insertion;
+  const msg::LaserScan scan = RandomScan(7);
   for (int k = 0; k < 3; ++k) map.InsertScan(scan, Pose2(0.0, 0.0, 0.0), insertion);
   std::array<double, 256> table{};
   for (int v = 0; v < 256; ++v) table[static_cast<std::size_t>(v)] = std::log(std::max(v, 1) / 255.0);
@@ -114,14 +120,7 @@ TEST(TiledMap, CopiesShareTilesUntilAWriteChangesACell) {
   const grid::OccupancyGridOptions options = GridOptions();
   TiledMap original(options, LikelihoodFieldOptions{0.05, 0.15});
   grid::ScanInsertionOptions insertion;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> range(0.5f, 6.0f);
-  msg::LaserScan scan;
-  scan.angle_min = -3.1f;
-  scan.angle_increment = 0.0174f;
-  scan.range_min = 0.1f;
-  scan.range_max = 20.0f;
-  for (int i = 0; i < 357; ++i) scan.ranges.push_back(range(rng));
+  const msg::LaserScan scan = RandomScan(3);
   // Ten identical scans saturate every cell they touch (misses at min_log_odds after five, hits at
   // max_log_odds after five).
   for (int k = 0; k < 10; ++k) original.InsertScan(scan, Pose2(0.0, 0.0, 0.0), insertion);
