@@ -62,19 +62,19 @@ std::shared_ptr<TiledMap::Tile>& TiledMap::Slot(int tx, int ty) {
     const int y0 = empty ? ty - kMargin : std::min(ty0_, ty - kMargin);
     const int x1 = empty ? tx + kMargin : std::max(tx0_ + width_ - 1, tx + kMargin);
     const int y1 = empty ? ty + kMargin : std::max(ty0_ + height_ - 1, ty + kMargin);
-    std::vector<std::shared_ptr<Tile>> grown(static_cast<std::size_t>(x1 - x0 + 1) * static_cast<std::size_t>(y1 - y0 + 1));
+    const std::size_t grown_width = static_cast<std::size_t>(x1 - x0 + 1);
+    std::vector<std::shared_ptr<Tile>> grown(grown_width * static_cast<std::size_t>(y1 - y0 + 1));
     for (int iy = 0; iy < height_; ++iy) {
       for (int ix = 0; ix < width_; ++ix) {
-        grown[static_cast<std::size_t>(ty0_ + iy - y0) * static_cast<std::size_t>(x1 - x0 + 1) +
-              static_cast<std::size_t>(tx0_ + ix - x0)] =
-            std::move(table_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(ix)]);
+        grown[static_cast<std::size_t>(ty0_ + iy - y0) * grown_width + static_cast<std::size_t>(tx0_ + ix - x0)] =
+            std::move(table_[TableIndex(ix, iy)]);
       }
     }
     table_ = std::move(grown);
     tx0_ = x0, ty0_ = y0, width_ = x1 - x0 + 1, height_ = y1 - y0 + 1;
     cached_slot_ = nullptr;  // the slots moved
   }
-  return table_[static_cast<std::size_t>(ty - ty0_) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(tx - tx0_)];
+  return table_[TableIndex(tx - tx0_, ty - ty0_)];
 }
 
 std::shared_ptr<TiledMap::Tile>& TiledMap::Refill(int tx, int ty) {
@@ -198,7 +198,7 @@ grid::OccupancyGrid TiledMap::ToGrid() const {
   int min_tx = 1 << 30, min_ty = 1 << 30, max_tx = -(1 << 30), max_ty = -(1 << 30);
   for (int iy = 0; iy < height_; ++iy) {
     for (int ix = 0; ix < width_; ++ix) {
-      if (!table_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(ix)]) continue;
+      if (!table_[TableIndex(ix, iy)]) continue;
       min_tx = std::min(min_tx, tx0_ + ix), max_tx = std::max(max_tx, tx0_ + ix);
       min_ty = std::min(min_ty, ty0_ + iy), max_ty = std::max(max_ty, ty0_ + iy);
     }

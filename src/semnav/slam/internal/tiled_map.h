@@ -81,7 +81,11 @@ class TiledMap {
   const Tile* FindTile(int tx, int ty) const {
     const unsigned ix = static_cast<unsigned>(tx - tx0_), iy = static_cast<unsigned>(ty - ty0_);
     if (ix >= static_cast<unsigned>(width_) || iy >= static_cast<unsigned>(height_)) return nullptr;
-    return table_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + ix].get();
+    return table_[TableIndex(static_cast<int>(ix), static_cast<int>(iy))].get();
+  }
+  // Index into table_ of the tile (tx0_ + ix, ty0_ + iy).
+  std::size_t TableIndex(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(ix);
   }
   // The table slot of (tx, ty), growing the table to contain it (the slot may hold no tile yet).
   std::shared_ptr<Tile>& Slot(int tx, int ty);
